@@ -1,0 +1,4 @@
+# The three gear legs at header.stamp (sim time); header.frame_id: "body".
+std_msgs/Header header
+uint64 step                  # macro step index k
+GearLeg[3] legs              # nose, right main, left main (the paper's i = 1, 2, 3)

@@ -1,0 +1,12 @@
+# The LSO model's view of the deck and its advice. header.stamp: sim time.
+std_msgs/Header header
+uint64 step                           # macro step index k
+bool go                               # go / no-go
+string reason                         # which gate or policy decided
+float64 predicted_exit_time           # sim time of the predicted ramp exit if launched now, s (NaN if none)
+float64 predicted_deck_pitch          # deck pitch predicted at that exit, rad (bow up +)
+float64 predicted_deck_pitch_rate     # its rate, rad/s
+float64 predicted_heave_rate          # deck heave rate predicted at exit, m/s (up +)
+float64 deck_pitch                    # measured now, rad
+float64 deck_roll                     # measured now, rad
+float64 wind_over_deck                # measured now, m/s

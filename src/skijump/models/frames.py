@@ -1,0 +1,76 @@
+"""Rotations and frame utilities shared by every model.
+
+Convention: Euler angles (roll phi, pitch theta, yaw psi) in the aerospace z-y-x order; the matrix
+``R_IS = Rz(psi) @ Ry(theta) @ Rx(phi)`` takes components in the rotated frame S to the reference
+frame I (the paper's [T]_IS). Pitch positive nose (bow) up, roll positive starboard down.
+Angular velocity in the rotated frame from Euler rates: ``omega = E(phi, theta) @ euler_rate``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+Vec = NDArray[np.float64]
+
+
+def rot_x(a: float) -> Vec:
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def rot_y(a: float) -> Vec:
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rot_z(a: float) -> Vec:
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def euler_to_matrix(phi: float, theta: float, psi: float) -> Vec:
+    """``R`` taking rotated-frame components to reference-frame components (z-y-x Euler)."""
+    cf, sf = np.cos(phi), np.sin(phi)
+    ct, st = np.cos(theta), np.sin(theta)
+    cp, sp = np.cos(psi), np.sin(psi)
+    return np.array(
+        [
+            [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
+            [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
+            [-st, sf * ct, cf * ct],
+        ]
+    )
+
+
+def matrix_to_euler(R: Vec) -> Vec:
+    """Inverse of :func:`euler_to_matrix` (roll, pitch, yaw) for |pitch| < 90 deg."""
+    theta = -np.arcsin(np.clip(R[2, 0], -1.0, 1.0))
+    phi = np.arctan2(R[2, 1], R[2, 2])
+    psi = np.arctan2(R[1, 0], R[0, 0])
+    return np.array([phi, theta, psi])
+
+
+def euler_rates_matrix(phi: float, theta: float) -> Vec:
+    """``E`` with ``omega_body = E @ [phi_dot, theta_dot, psi_dot]``."""
+    cf, sf = np.cos(phi), np.sin(phi)
+    ct, st = np.cos(theta), np.sin(theta)
+    return np.array([[1.0, 0.0, -st], [0.0, cf, sf * ct], [0.0, -sf, cf * ct]])
+
+
+def euler_rates_matrix_dot(phi: float, theta: float, phi_dot: float, theta_dot: float) -> Vec:
+    """Time derivative of :func:`euler_rates_matrix` (for analytic angular acceleration)."""
+    cf, sf = np.cos(phi), np.sin(phi)
+    ct, st = np.cos(theta), np.sin(theta)
+    return np.array(
+        [
+            [0.0, 0.0, -ct * theta_dot],
+            [0.0, -sf * phi_dot, cf * ct * phi_dot - sf * st * theta_dot],
+            [0.0, -cf * phi_dot, -sf * ct * phi_dot - cf * st * theta_dot],
+        ]
+    )
+
+
+def skew(v: Vec) -> Vec:
+    """Skew-symmetric matrix ``[v]x`` with ``skew(a) @ b == cross(a, b)``."""
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
