@@ -1,0 +1,237 @@
+"""The lockstep clock node: publishes ``/clock`` and the ticks, and waits for every participant.
+
+Protocol and guarantees: see :mod:`skijump.sim.lockstep`. Modes (scenario ``clock`` section):
+``asap`` (next tick as soon as every participant acknowledged) or ``paced`` at ``rate`` x real
+time. Services: ``/lockstep/pause`` and ``/lockstep/resume`` (std_srvs/Trigger), ``/lockstep/step``
+(skijump_interfaces/StepN: n more steps, then paused). Progress (sim time, real-time factor) is
+printed every ``progress_period_s`` and published on ``/lockstep/status``.
+
+Run: ``python -m skijump.nodes.clock --scenario FILE --name clock``.
+Exit codes: 0 run complete; 1 a participant did not register or acknowledge in time (named).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from builtin_interfaces.msg import Time
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock as ClockMsg
+from skijump_interfaces.msg import ClockStatus, StepAck, Tick
+from skijump_interfaces.srv import Register, StepN
+from std_srvs.srv import Trigger
+
+from skijump.nodes import topics
+from skijump.nodes.runtime import run_node
+from skijump.params import Config
+from skijump.sim.lockstep import NS_PER_S, ClockCore, dt_to_ns, step_count
+
+
+def _time_msg(ns: int) -> Time:
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
+class ClockNode(Node):
+    def __init__(self, name: str, scenario: Config) -> None:
+        super().__init__(name)
+        cfg = scenario.clock
+        self.cfg = cfg
+        dt_ns = dt_to_ns(scenario.sim.dt_s)
+        self.core = ClockCore(tuple(n.name for n in scenario.nodes), dt_ns, step_count(scenario.sim.end_time_s, dt_ns))
+        self.core.paused = cfg.start_paused
+        self.rate = cfg.rate if cfg.mode == "paced" else None
+        self.done = False
+        self.exit_code = 0
+        self.state = ClockStatus.STATE_WAITING
+        self.message = ""
+        self._steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._t_created = time.monotonic()
+        self._t_start: float | None = None  # wall time of tick 0
+        self._t_tick = 0.0  # wall time the current tick went out
+        self._pace_timer = None
+        self._last_progress = 0.0
+        self._tick_pub = self.create_publisher(Tick, topics.TICK, topics.PROTOCOL_QOS)
+        self._clock_pub = self.create_publisher(ClockMsg, topics.CLOCK, topics.CLOCK_QOS)
+        self._status_pub = self.create_publisher(ClockStatus, topics.STATUS, topics.STATUS_QOS)
+        self.create_subscription(StepAck, topics.ACK, self._on_ack, topics.PROTOCOL_QOS)
+        self.create_service(Register, topics.REGISTER, self._on_register)
+        self.create_service(Trigger, topics.PAUSE, self._on_pause)
+        self.create_service(Trigger, topics.RESUME, self._on_resume)
+        self.create_service(StepN, topics.STEP, self._on_step_n)
+        self.create_timer(0.05, self._watchdog, clock=self._steady)
+        self._tick = Tick(dt=scenario.sim.dt_s)
+
+    def start(self) -> None:
+        expected = ", ".join(self.core.expected)
+        self.get_logger().info(f"waiting for {len(self.core.expected)} participant(s): {expected}")
+        self._publish_status()
+
+    def close(self, reason: str) -> None:
+        if not self.done:
+            self.state = ClockStatus.STATE_FAILED
+            self.message = reason
+            self._publish_status()
+
+    # -- services ---------------------------------------------------------------------------------
+    def _on_register(self, req: Register.Request, resp: Register.Response) -> Register.Response:
+        resp.accepted, resp.message = self.core.register(req.participant)
+        resp.dt = self.core.dt_ns / NS_PER_S
+        if resp.accepted:
+            self.get_logger().info(f"registered {req.participant} ({len(self.core.registered)}/{len(self.core.expected)})")
+            self._advance()
+        else:
+            self.get_logger().warning(f"refused {req.participant}: {resp.message}")
+        return resp
+
+    def _on_pause(self, _req: Trigger.Request, resp: Trigger.Response) -> Trigger.Response:
+        self.core.pause()
+        resp.success, resp.message = True, f"paused after step {self.core.step}"
+        self.get_logger().info(resp.message)
+        self._publish_status()
+        return resp
+
+    def _on_resume(self, _req: Trigger.Request, resp: Trigger.Response) -> Trigger.Response:
+        self.core.resume()
+        resp.success, resp.message = True, f"resumed at step {self.core.step}"
+        self.get_logger().info(resp.message)
+        if self.rate is not None and self._t_start is not None:
+            # pacing restarts from now: sim time paused is not owed back as a burst
+            self._t_start = time.monotonic() - self._sim_s(self.core.step + 1) / self.rate
+        self._advance()
+        return resp
+
+    def _on_step_n(self, req: StepN.Request, resp: StepN.Response) -> StepN.Response:
+        if req.n == 0:
+            resp.success, resp.message = False, "n must be at least 1"
+            return resp
+        self.core.step_n(int(req.n))
+        resp.success, resp.message = True, f"stepping {req.n} step(s) from step {self.core.step}"
+        self.get_logger().info(resp.message)
+        self._advance()
+        return resp
+
+    # -- lockstep ---------------------------------------------------------------------------------
+    def _sim_s(self, step: int) -> float:
+        return self.core.time_ns(step) / NS_PER_S
+
+    def _on_ack(self, msg: StepAck) -> None:
+        if msg.participant not in self.core.registered or self.done:
+            return
+        if self.core.ack(msg.participant, int(msg.step)):
+            self._advance()
+
+    def _advance(self) -> None:
+        """Publish the next tick if the protocol, pause state and pacing allow it now."""
+        if self.done or not self.core.all_registered:
+            return
+        if self.core.finished:
+            self._finish()
+            return
+        if not self.core.may_advance():
+            if self.core.paused and self.state != ClockStatus.STATE_PAUSED:
+                self.state = ClockStatus.STATE_PAUSED
+                self._publish_status()
+            return
+        if self.rate is not None and self._t_start is not None:
+            due = self._t_start + self._sim_s(self.core.step + 1) / self.rate
+            wait = due - time.monotonic()
+            if wait > 0:
+                if self._pace_timer is None:
+                    self._pace_timer = self.create_timer(wait, self._on_pace, clock=self._steady)
+                return
+        self._publish_tick()
+
+    def _on_pace(self) -> None:
+        if self._pace_timer is not None:
+            self.destroy_timer(self._pace_timer)
+            self._pace_timer = None
+        self._advance()
+
+    def _publish_tick(self) -> None:
+        step = self.core.next_tick()
+        now = time.monotonic()
+        if step == 0:
+            self._t_start = now
+            self.get_logger().info("all participants registered; starting")
+        self._t_tick = now
+        self.state = ClockStatus.STATE_RUNNING
+        stamp = _time_msg(self.core.time_ns(step))
+        self._clock_pub.publish(ClockMsg(clock=stamp))
+        tick = self._tick
+        tick.step, tick.time, tick.final = step, stamp, step == self.core.final_step
+        self._tick_pub.publish(tick)
+
+    def _finish(self) -> None:
+        self.state = ClockStatus.STATE_FINISHED
+        wall = time.monotonic() - (self._t_start or time.monotonic())
+        self.message = f"run complete: {self.core.step} steps, sim {self._sim_s(self.core.step):.3f} s, wall {wall:.3f} s"
+        self._publish_status()
+        self.get_logger().info(f"{self.message}, real-time factor {self._rtf():.2f}")
+        self.done = True
+
+    def _rtf(self) -> float:
+        if self._t_start is None or self.core.step < 0:
+            return 0.0
+        wall = time.monotonic() - self._t_start
+        return self._sim_s(self.core.step) / wall if wall > 0 else 0.0
+
+    def _fail(self, message: str) -> None:
+        self.state = ClockStatus.STATE_FAILED
+        self.message = message
+        self.get_logger().error(message)
+        self._publish_status()
+        self.exit_code = 1
+        self.done = True
+
+    def _publish_status(self) -> None:
+        wall = time.monotonic() - self._t_start if self._t_start is not None else 0.0
+        self._status_pub.publish(
+            ClockStatus(
+                state=self.state,
+                step=max(self.core.step, 0),
+                sim_time=self._sim_s(max(self.core.step, 0)),
+                wall_time=wall,
+                real_time_factor=self._rtf(),
+                message=self.message,
+            )
+        )
+
+    def _watchdog(self) -> None:
+        if self.done:
+            return
+        now = time.monotonic()
+        if not self.core.all_registered:
+            if now - self._t_created > self.cfg.discovery_timeout_s:
+                missing = ", ".join(self.core.missing())
+                self._fail(f"participant(s) {missing} did not register within {self.cfg.discovery_timeout_s:g} s")
+            return
+        if self.core.step >= 0 and not self.core.step_complete and now - self._t_tick > self.cfg.timeout_s:
+            pending = ", ".join(self.core.pending())
+            self._fail(
+                f"participant(s) {pending} did not acknowledge step {self.core.step} "
+                f"(t = {self._sim_s(self.core.step):.3f} s) within {self.cfg.timeout_s:g} s"
+            )
+            return
+        if now - self._last_progress >= self.cfg.progress_period_s and self._t_start is not None:
+            self._last_progress = now
+            total = self._sim_s(self.core.final_step)
+            print(
+                f"progress: t = {self._sim_s(self.core.step):.2f} / {total:.2f} s, "
+                f"step {self.core.step}/{self.core.final_step}, real-time factor {self._rtf():.2f}",
+                flush=True,
+            )
+            self._publish_status()
+
+
+def _factory(args: argparse.Namespace, scenario: Config) -> ClockNode:
+    return ClockNode(args.name, scenario)
+
+
+def main() -> None:
+    run_node(_factory, "skijump lockstep clock node")
+
+
+if __name__ == "__main__":
+    main()

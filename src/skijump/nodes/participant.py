@@ -1,0 +1,113 @@
+"""Base class of every lockstep participant node.
+
+A subclass declares its inputs with :meth:`LockstepNode.add_input` (topic, type, lag) and
+implements :meth:`LockstepNode.on_step`, which publishes the step's outputs. The base class
+registers with the clock, holds each tick until every declared input for that step has arrived
+(messages carry their step index in a ``step`` field), calls ``on_step`` exactly once per step in
+order, then acknowledges. It exits when the final tick is done, or with an error when the clock
+reports a failure or falls silent for longer than the scenario's clock timeout.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from skijump_interfaces.msg import ClockStatus, StepAck, Tick
+from skijump_interfaces.srv import Register
+
+from skijump.errors import LockstepError
+from skijump.nodes import topics
+from skijump.params import Config
+from skijump.sim.lockstep import NS_PER_S, StepGate
+
+
+class LockstepNode(Node):
+    """A ROS 2 node that takes part in the lockstep run under ``name``."""
+
+    def __init__(self, name: str, scenario: Config) -> None:
+        super().__init__(name, parameter_overrides=[Parameter("use_sim_time", value=True)])
+        self.scenario = scenario
+        self.participant = name
+        self.done = False
+        self.exit_code = 0
+        self.gate = StepGate()
+        self._steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
+        self._last_heard = time.monotonic()
+        self._registered = False
+        self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
+        self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
+        self.create_subscription(ClockStatus, topics.STATUS, self._on_status, topics.STATUS_QOS)
+        self._register = self.create_client(Register, topics.REGISTER)
+        self._watchdog = self.create_timer(0.2, self._check, clock=self._steady)
+
+    # -- for subclasses -------------------------------------------------------------------------
+    def add_input(self, name: str, msg_type: Any, topic: str, lag: int = 0) -> None:
+        """Require, for step k, the message on ``topic`` whose ``step`` field is k - lag."""
+        self.gate.declare(name, lag)
+
+        def on_msg(msg: Any) -> None:
+            self.gate.on_input(name, int(msg.step), msg)
+            self._run_ready()
+
+        self.create_subscription(msg_type, topic, on_msg, topics.DATA_QOS)
+
+    def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
+        """Compute step ``step`` (sim time ``time_ns``) and publish its outputs."""
+        raise NotImplementedError
+
+    def on_close(self, reason: str) -> None:
+        """Flush and release resources (the run ended, failed or was interrupted)."""
+
+    # -- machinery --------------------------------------------------------------------------------
+    def start(self) -> None:
+        """Register with the clock (waits for its service up to the discovery timeout)."""
+        limit = self.scenario.clock.discovery_timeout_s
+        if not self._register.wait_for_service(timeout_sec=limit):
+            raise LockstepError(f"{self.participant}: no lockstep clock answered within {limit:g} s")
+        future = self._register.call_async(Register.Request(participant=self.participant))
+        deadline = time.monotonic() + limit
+        while not future.done():
+            if time.monotonic() > deadline:
+                raise LockstepError(f"{self.participant}: registration with the clock timed out")
+            self.executor.spin_once(timeout_sec=0.05)  # type: ignore[union-attr]
+        reply = future.result()
+        if reply is None or not reply.accepted:
+            raise LockstepError(f"{self.participant}: the clock refused registration: {reply.message if reply else '?'}")
+        self._registered = True
+        self._last_heard = time.monotonic()
+        self.get_logger().debug(f"registered ({reply.message})")
+
+    def close(self, reason: str) -> None:
+        self.on_close(reason)
+
+    def _on_tick(self, msg: Tick) -> None:
+        self._last_heard = time.monotonic()
+        time_ns = msg.time.sec * NS_PER_S + msg.time.nanosec
+        if self.gate.on_tick(int(msg.step), time_ns, bool(msg.final)):
+            self._run_ready()
+
+    def _run_ready(self) -> None:
+        while self.gate.ready():
+            (step, time_ns, final), inputs = self.gate.take()
+            self.on_step(step, time_ns, inputs, final)
+            self._ack.publish(StepAck(participant=self.participant, step=step))
+            if final:
+                self.done = True
+
+    def _on_status(self, msg: ClockStatus) -> None:
+        self._last_heard = time.monotonic()
+        if msg.state == ClockStatus.STATE_FAILED:
+            self.get_logger().error(f"the clock reports a failed run: {msg.message}")
+            self.exit_code = 1
+            self.done = True
+
+    def _check(self) -> None:
+        if self._registered and time.monotonic() - self._last_heard > self._silence_limit:
+            self.get_logger().error(f"no word from the lockstep clock for {self._silence_limit:g} s; giving up")
+            self.exit_code = 1
+            self.done = True

@@ -1,0 +1,94 @@
+"""Process entry point shared by every node: arguments, rclpy start-up, spin loop, clean exit.
+
+Each node module has ``main()`` calling :func:`run_node` with a factory; the process is started as
+``python -m skijump.nodes.<kind> --scenario FILE --name NAME [--out DIR] [--ros-args ...]``.
+Exit codes: 0 done, 1 error (reported on stderr without a traceback), 130 interrupted (SIGINT),
+143 terminated (SIGTERM).
+"""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Protocol
+
+from skijump.errors import SkijumpError
+from skijump.params import Config
+from skijump.sim.scenario import load_scenario
+
+
+class ManagedNode(Protocol):
+    done: bool
+    exit_code: int
+
+    def start(self) -> None: ...
+
+    def close(self, reason: str) -> None: ...
+
+
+def parse_args(argv: list[str], description: str) -> tuple[argparse.Namespace, list[str]]:
+    import rclpy.utilities
+
+    ros_args = rclpy.utilities.remove_ros_args(argv)
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("--scenario", required=True, type=Path, help="scenario YAML file")
+    p.add_argument("--name", required=True, help="node name (as in the scenario's nodes list)")
+    p.add_argument("--out", type=Path, default=None, help="run output directory")
+    return p.parse_args(ros_args[1:]), argv
+
+
+def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], description: str) -> None:
+    """Parse arguments, build the node, spin until it is done; never returns."""
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+    from rclpy.signals import SignalHandlerOptions
+    from rclpy.experimental import EventsExecutor
+
+    try:
+        args, argv = parse_args(sys.argv, description)
+        scenario = load_scenario(args.scenario)
+    except SkijumpError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(1)
+
+    got_signal: list[int] = []
+
+    def on_signal(signum: int, _frame: object) -> None:
+        got_signal.append(signum)
+
+    rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    node: ManagedNode | None = None
+    code = 0
+    try:
+        node = factory(args, scenario)
+        executor = EventsExecutor()
+        executor.add_node(node)  # type: ignore[arg-type]
+        node.start()
+        while not node.done and not got_signal:
+            executor.spin_once(timeout_sec=0.1)
+        code = node.exit_code
+        if got_signal:
+            code = 128 + got_signal[0]
+            node.close("interrupted by " + signal.Signals(got_signal[0]).name)
+        else:
+            node.close("done")
+    except SkijumpError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        code = 1
+        if node is not None:
+            node.close(f"error: {exc}")
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 130
+        if node is not None:
+            node.close("interrupted")
+    finally:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        if rclpy.ok():
+            rclpy.try_shutdown()
+    sys.exit(code)

@@ -1,0 +1,144 @@
+"""Scenario files: schema, validation and loading.
+
+A scenario is one YAML document (see ``scenarios/*.yaml`` and ``docs/scenarios.md``)::
+
+    name: paper_sea_state_4          # required, a ROS-name-like identifier
+    description: ...
+    seed: 1                          # all random processes derive from it
+    sim:   {dt_s: 0.01, end_time_s: 15}        # macro step (exchange period) and end time
+    clock: {mode: asap | paced, rate: 1.0, timeout_s: 10, ...}
+    nodes: [{name: carrier, kind: carrier}, ...]   # the lockstep participants (the clock is implicit)
+    carrier: ...  deck: ...  airwake: ...  aircraft: ...  pilot: ...  lso: ...   (model sections)
+
+Every section is validated against its schema; unknown keys, wrong types and out-of-range values
+are refused with a :class:`~skijump.errors.ConfigError` naming the field, the value and the allowed
+range. Model sections come from the model modules' ``SPEC`` (see :data:`MODEL_SECTIONS`).
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+from collections.abc import Mapping
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+from skijump.errors import ConfigError
+from skijump.params import Choice, Config, Flag, ListOf, Number, Section, Spec, Text, load_yaml
+
+# scenario key -> "module:attribute" of the model section's schema
+MODEL_SECTIONS = {
+    "carrier": "skijump.models.carrier_motion:SPEC",
+    "deck": "skijump.models.deck:SPEC",
+    "airwake": "skijump.models.airwake:SPEC",
+    "aircraft": "skijump.models.aircraft:SPEC",
+    "pilot": "skijump.models.pilot:SPEC",
+    "lso": "skijump.models.lso:SPEC",
+}
+
+# node kind -> module run as the node's process (python -m <module>)
+NODE_KINDS = {
+    "probe": "skijump.nodes.probe",
+}
+
+_ROS_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,62}$")
+
+
+class NodeName(Text):
+    """A ROS node name: a letter, then letters, digits or underscores (at most 63)."""
+
+    def validate(self, value: Any, path: str) -> str:
+        if not isinstance(value, str) or not _ROS_NAME.match(value):
+            raise ConfigError(path, f"{value!r} is not a valid node name (a letter, then letters, digits, '_'; at most 63)")
+        return value
+
+
+NODE = Section(
+    "a lockstep participant",
+    {
+        "name": NodeName(doc="unique node name"),
+        "kind": Choice(tuple(sorted(NODE_KINDS)), doc="what the node runs"),
+        "work_ms": Number("ms", 0.0, 1000.0, default=0.0, doc="probe only: busy time per step (benchmarks)"),
+    },
+)
+
+SIM = Section(
+    "time base",
+    {
+        "dt_s": Number("s", 1e-4, 0.1, default=0.01, doc="macro step: the exchange period between nodes"),
+        "end_time_s": Number("s", 0.0, 3600.0, default=15.0, lo_open=True, doc="sim time at which the run ends"),
+    },
+)
+
+CLOCK = Section(
+    "lockstep clock",
+    {
+        "mode": Choice(("asap", "paced"), default="asap", doc="as fast as possible, or paced at rate x real time"),
+        "rate": Number("-", 0.01, 100.0, default=1.0, doc="pacing factor k (sim seconds per wall second)"),
+        "timeout_s": Number("s", 0.1, 600.0, default=10.0, doc="a participant silent this long (wall) ends the run"),
+        "discovery_timeout_s": Number("s", 1.0, 600.0, default=60.0, doc="wall time allowed for every participant to register"),
+        "start_paused": Flag(default=False, doc="wait for the resume or step service before the first tick"),
+        "progress_period_s": Number("s", 0.1, 60.0, default=1.0, doc="wall period of progress reports"),
+    },
+)
+
+
+@cache
+def _model_spec(key: str) -> Spec | None:
+    module, attr = MODEL_SECTIONS[key].split(":")
+    try:
+        mod = importlib.import_module(module)
+    except ModuleNotFoundError as exc:
+        if exc.name == module:
+            return None  # model not part of this build yet
+        raise
+    spec: Spec = getattr(mod, attr)
+    return spec
+
+
+@cache
+def scenario_spec() -> Section:
+    """The whole scenario schema (model sections included where their modules exist)."""
+    fields: dict[str, Spec] = {
+        "name": NodeName(doc="scenario identifier"),
+        "description": Text(default="-", max_len=4000),
+        "seed": Number("-", 0, 2**32 - 1, default=1, integer=True, doc="seed of every random process"),
+        "sim": SIM,
+        "clock": CLOCK,
+        "nodes": ListOf(NODE, min_len=1, max_len=64, doc="lockstep participants"),
+    }
+    for key in MODEL_SECTIONS:
+        spec = _model_spec(key)
+        if spec is not None:
+            fields[key] = spec
+    return Section("scenario", fields)
+
+
+def validate_scenario(doc: Any, source: str = "scenario") -> Config:
+    """Validate a parsed scenario document; returns the full Config (defaults filled in)."""
+    if not isinstance(doc, Mapping):
+        raise ConfigError("", f"{source} must be a YAML mapping of sections, not {type(doc).__name__}")
+    cfg = scenario_spec().validate(doc, "")
+    names = [n.name for n in cfg.nodes]
+    dupes = sorted({n for n in names if names.count(n) > 1})
+    if dupes:
+        raise ConfigError("nodes", f"node name(s) {', '.join(dupes)} used more than once; names must be unique")
+    if "clock" in names:
+        raise ConfigError("nodes", "'clock' is reserved for the lockstep clock node")
+    if cfg.sim.end_time_s < cfg.sim.dt_s:
+        raise ConfigError("sim.end_time_s", f"{cfg.sim.end_time_s} is shorter than one step (sim.dt_s = {cfg.sim.dt_s})")
+    return cfg
+
+
+def load_scenario(path: str | Path) -> Config:
+    """Read and validate a scenario file."""
+    p = Path(path)
+    return validate_scenario(load_yaml(p, "scenario"), str(p))
+
+
+def scenario_text(cfg: Config) -> str:
+    """The validated scenario, defaults filled in, as YAML (stored with every bag)."""
+    import yaml
+
+    return yaml.safe_dump(cfg.to_dict(), sort_keys=False)
