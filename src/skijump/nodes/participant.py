@@ -14,6 +14,7 @@ import time
 from typing import Any
 
 from rclpy.clock import Clock, ClockType
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from skijump_interfaces.msg import ClockStatus, StepAck, Tick
@@ -97,6 +98,8 @@ class LockstepNode(Node):
             self.on_step(step, time_ns, inputs, final)
             self._ack.publish(StepAck(participant=self.participant, step=step))
             if final:
+                # the process exits next: make sure the clock has the last acknowledgement first
+                self._ack.wait_for_all_acked(Duration(seconds=self.scenario.clock.timeout_s))
                 self.done = True
 
     def _on_status(self, msg: ClockStatus) -> None:

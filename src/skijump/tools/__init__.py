@@ -1,0 +1,1 @@
+"""Command-line tools: launcher, benchmarks, plots (everything behind ./skijump)."""

@@ -1,0 +1,217 @@
+"""The launcher: starts a scenario's nodes as separate OS processes and supervises them.
+
+What it does:
+- starts the lockstep clock and every node of the scenario's ``nodes`` list (or a subset, so that
+  the others can run on another machine), each as ``python -m <module> --scenario ... --name ...``
+  in its own process group, with ``ROS_DOMAIN_ID`` set and discovery limited to the local host
+  unless the network is asked for;
+- prefixes every line a node prints with ``[name]``;
+- waits for the clock: the clock starts the run only when every participant has registered, and
+  reports progress (sim time, real-time factor);
+- ends cleanly: on Ctrl-C or SIGTERM it interrupts every node (SIGINT, then SIGTERM, then SIGKILL
+  after grace periods) and exits 130 / 143; when any node dies it stops the rest and exits 1 with a
+  message naming the node.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO
+
+from skijump.errors import SkijumpError
+from skijump.params import Config
+from skijump.sim.scenario import NODE_KINDS
+
+CLOCK_NAME = "clock"
+CLOCK_MODULE = "skijump.nodes.clock"
+GRACE_S = 5.0  # wall time a node gets to finish after the run (or after SIGINT) before SIGTERM
+
+
+class LaunchError(SkijumpError):
+    """The run failed: a node died, timed out or the run was interrupted."""
+
+    def __init__(self, message: str, code: int = 1) -> None:
+        super().__init__(message)
+        self.code = code
+
+
+@dataclass
+class NodeProcess:
+    name: str
+    module: str
+    proc: subprocess.Popen[bytes]
+    reader: threading.Thread
+    tail: list[str] = field(default_factory=list)  # last lines printed, for error reports
+
+    @property
+    def returncode(self) -> int | None:
+        return self.proc.poll()
+
+
+def node_env(domain_id: int, network: bool) -> dict[str, str]:
+    """Environment of every node process: the caller's, plus domain id and discovery range."""
+    env = dict(os.environ)
+    env["ROS_DOMAIN_ID"] = str(domain_id)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "SUBNET" if network else "LOCALHOST"
+    env["PYTHONUNBUFFERED"] = "1"
+    env.setdefault("RCUTILS_CONSOLE_OUTPUT_FORMAT", "[{severity}] {message}")
+    env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
+    return env
+
+
+def plan(scenario: Config, only: Sequence[str] | None) -> list[tuple[str, str]]:
+    """(name, module) of the processes to start: the clock and the scenario's nodes, or ``only``."""
+    every = [(CLOCK_NAME, CLOCK_MODULE)] + [(n.name, NODE_KINDS[n.kind]) for n in scenario.nodes]
+    if not only:
+        return every
+    names = [name for name, _ in every]
+    unknown = [n for n in only if n not in names]
+    if unknown:
+        raise LaunchError(f"--only names unknown node(s) {', '.join(unknown)}; this scenario has {', '.join(names)}", 2)
+    return [(name, mod) for name, mod in every if name in only]
+
+
+class Launcher:
+    def __init__(
+        self,
+        scenario_path: Path,
+        scenario: Config,
+        out: Path,
+        domain_id: int,
+        only: Sequence[str] | None = None,
+        network: bool = False,
+        stream: IO[str] | None = None,
+    ) -> None:
+        self.scenario_path = scenario_path
+        self.scenario = scenario
+        self.out = out
+        self.domain_id = domain_id
+        self.network = network
+        self.todo = plan(scenario, only)
+        self.stream = stream or sys.stdout
+        self.procs: list[NodeProcess] = []
+        self._lock = threading.Lock()
+        self._signal: int | None = None
+
+    # -- output -----------------------------------------------------------------------------------
+    def say(self, text: str) -> None:
+        with self._lock:
+            self.stream.write(f"[launch] {text}\n")
+            self.stream.flush()
+
+    def _pump(self, name: str, pipe: IO[bytes], tail: list[str]) -> None:
+        for raw in iter(pipe.readline, b""):
+            line = raw.decode("utf-8", "replace").rstrip("\n")
+            tail.append(line)
+            del tail[:-20]
+            with self._lock:
+                self.stream.write(f"[{name}] {line}\n")
+                self.stream.flush()
+        pipe.close()
+
+    # -- processes --------------------------------------------------------------------------------
+    def _start(self, name: str, module: str, env: dict[str, str]) -> NodeProcess:
+        cmd = [
+            sys.executable, "-m", module,
+            "--scenario", str(self.scenario_path), "--name", name, "--out", str(self.out),
+            "--ros-args", "-r", f"__node:={name}",
+        ]  # fmt: skip
+        proc = subprocess.Popen(
+            cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+            start_new_session=True,
+        )  # fmt: skip
+        tail: list[str] = []
+        reader = threading.Thread(target=self._pump, args=(name, proc.stdout, tail), daemon=True)
+        reader.start()
+        return NodeProcess(name, module, proc, reader, tail)
+
+    def _signal_all(self, sig: int, procs: Sequence[NodeProcess]) -> None:
+        for p in procs:
+            if p.returncode is None:
+                try:
+                    os.killpg(p.proc.pid, sig)
+                except ProcessLookupError:
+                    pass
+
+    def _stop_all(self, first: int = signal.SIGINT) -> None:
+        """Interrupt every live node, escalating to SIGTERM then SIGKILL after grace periods."""
+        for sig in (first, signal.SIGTERM, signal.SIGKILL):
+            live = [p for p in self.procs if p.returncode is None]
+            if not live:
+                break
+            self._signal_all(sig, live)
+            deadline = time.monotonic() + GRACE_S
+            while time.monotonic() < deadline and any(p.returncode is None for p in live):
+                time.sleep(0.02)
+        for p in self.procs:
+            p.proc.wait()
+            p.reader.join(timeout=1.0)
+
+    def _on_signal(self, signum: int, _frame: object) -> None:
+        self._signal = signum
+
+    @staticmethod
+    def _describe_exit(code: int) -> str:
+        if code < 0:
+            return f"was killed by {signal.Signals(-code).name}"
+        return f"exited with code {code}"
+
+    def run(self) -> int:
+        """Start the nodes, supervise them, return 0 on a complete run (raises LaunchError otherwise)."""
+        self.out.mkdir(parents=True, exist_ok=True)
+        env = node_env(self.domain_id, self.network)
+        old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+        names = ", ".join(n for n, _ in self.todo)
+        scope = "network" if self.network else "local host"
+        self.say(f"ROS_DOMAIN_ID={self.domain_id}, discovery on the {scope}; starting {names}")
+        try:
+            for name, module in self.todo:
+                self.procs.append(self._start(name, module, env))
+            return self._supervise()
+        finally:
+            for s, h in old.items():
+                signal.signal(s, h)
+
+    def _supervise(self) -> int:
+        clock = next((p for p in self.procs if p.name == CLOCK_NAME), None)
+        t_done: float | None = None  # wall time the run was over (clock exited 0, or all exited 0)
+        while True:
+            if self._signal is not None:
+                sig = self._signal
+                self.say(f"{signal.Signals(sig).name} received: stopping all nodes")
+                self._stop_all(signal.SIGINT)
+                raise LaunchError(f"interrupted by {signal.Signals(sig).name}", 128 + sig)
+            for p in self.procs:
+                code = p.returncode
+                if code is None or code == 0:
+                    continue
+                p.reader.join(timeout=1.0)
+                others = [q for q in self.procs if q is not p]
+                detail = f" (last words: {p.tail[-1].strip()})" if p.tail else ""
+                self._stop_all(signal.SIGINT)
+                if p is clock:
+                    raise LaunchError(f"the run failed: clock {self._describe_exit(code)}{detail}")
+                raise LaunchError(
+                    f"node {p.name} {self._describe_exit(code)} before the run ended{detail}; "
+                    f"stopped {', '.join(q.name for q in others) or 'nothing else'}"
+                )
+            if clock is not None and clock.returncode == 0 and t_done is None:
+                t_done = time.monotonic()
+            if all(p.returncode == 0 for p in self.procs):
+                for p in self.procs:
+                    p.reader.join(timeout=1.0)
+                self.say("all nodes finished")
+                return 0
+            if t_done is not None and time.monotonic() - t_done > GRACE_S:
+                late = [p.name for p in self.procs if p.returncode is None]
+                self._stop_all(signal.SIGINT)
+                raise LaunchError(f"node(s) {', '.join(late)} did not exit within {GRACE_S:g} s of the end of the run")
+            time.sleep(0.02)
