@@ -83,7 +83,7 @@ def test_start_positions(deck):
 
 
 def test_flat_deck_height_from_waterline(deck):
-    assert deck.surface_z(0.0) == pytest.approx(-(16.26 - 3.9))
+    assert deck.surface_z(0.0) == pytest.approx(-(16.26 - 2.4))
 
 
 def test_config_errors_name_field_and_range():

@@ -15,7 +15,7 @@ ramp_length_m: {value: 55.0, unit: m, source: "paper section 6.1 (Varyag ramp le
 ramp_length_measure: horizontal   # the paper does not say; horizontal projection assumed (arc: 0.4 m longer)
 profile: circular
 deck_height_wl_m: {value: 16.26, unit: m, source: "DCS KUZNECOW.lua DeckLevel (16.15 m in the 2017 model)", tag: DOC}
-cm_height_wl_m: {value: 3.9, unit: m, source: "box-hull estimate: KB = T/2 = 4.6 m, BM = B^2/(12 T) = 11.4 m (B 35.4, T 9.14 m), GM_T 3 m -> KG 13.0 m -> 3.9 m above the waterline", tag: EST}
+cm_height_wl_m: {value: 2.4, unit: m, source: "box-hull estimate with the hull data of carrier_kuznetsov.yaml: KB = T/2 = 5.0 m, BM = B^2/(12 T) = 10.4 m (B 35.4, T 10 m), GM_T 3 m -> KG 12.4 m -> 2.4 m above the waterline", tag: EST}
 lip_x_m: {value: 160.0, unit: m, source: "datasheet section 3: 150-180 m from the ship's c.m. (pitch centre) to the lip; midships is ~152 m aft of the bow", tag: EST}
 deck_length_m: {value: 300.0, unit: m, source: "DCS runways end at ship x ~ +175..184 m with the stern at ~ -125 m; length overall 302.3 m (aviationvector)", tag: EST}
 positions:
