@@ -1,0 +1,59 @@
+"""Seeded first-order (Dryden-type) random processes precomputed on a grid and interpolated.
+
+A first-order shaping filter H(s) = K/(1 + (L/V) s) driven by white noise gives, along a coordinate xi
+(a distance in m for frozen turbulence, or a time in s), the exponential correlation
+R(d) = sigma^2 exp(-|d|/L) and the one-sided spectrum Phi(Omega) = sigma^2 (2L/pi)/(1 + (L Omega)^2)
+(MIL-F-8785C convention, sigma^2 = int_0^inf Phi dOmega). On a grid of step h it is sampled exactly by
+the AR(1) recursion x_{k+1} = a x_k + sigma sqrt(1 - a^2) n_k, a = exp(-h/L), n_k ~ N(0, 1), started
+in its stationary distribution. Values between nodes are linearly interpolated (variance loss about
+h/(3L), 1.7 % for h = L/20); outside the grid the table repeats (period = grid length, >> L).
+
+The table is built once from the seed, so sampling is a pure function of xi (any call order gives
+identical results).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.signal import lfilter
+
+
+class GridProcess:
+    """``channels`` independent first-order processes of std ``sigma`` (k,) and scale ``length`` (k,)
+    on xi in [lo, hi] with step ``step``; :meth:`sample` returns the k values at xi."""
+
+    def __init__(self, sigma, length, lo: float, hi: float, step: float, rng: np.random.Generator) -> None:
+        sigma = np.atleast_1d(np.asarray(sigma, dtype=float))
+        length = np.atleast_1d(np.asarray(length, dtype=float))
+        self.lo = float(lo)
+        self.step = float(step)
+        n = max(int(math.ceil((hi - lo) / step)) + 1, 2)
+        self.n = n
+        white = rng.standard_normal((len(sigma), n))
+        table = np.empty((len(sigma), n))
+        for j, (s, L) in enumerate(zip(sigma, length)):
+            a = math.exp(-step / L)
+            b = math.sqrt(1.0 - a * a)
+            # x_k = a x_{k-1} + b n_k with x_0 = n_0 (stationary start, unit variance)
+            x, _ = lfilter([b], [1.0, -a], white[j, 1:], zi=[a * white[j, 0]])
+            table[j, 0] = white[j, 0]
+            table[j, 1:] = x
+            table[j] *= s
+        self.table = table
+        self._rows = [list(map(float, row)) for row in table]  # plain floats for the scalar path
+
+    @property
+    def length(self) -> float:
+        """Period of the table (grid length), same unit as xi."""
+        return self.n * self.step
+
+    def sample(self, xi: float) -> tuple[float, ...]:
+        """Linearly interpolated values at xi (scalar), wrapping periodically outside the grid."""
+        q = (xi - self.lo) / self.step
+        i = math.floor(q)
+        f = q - i
+        i %= self.n
+        j = i + 1 if i + 1 < self.n else 0
+        return tuple(r[i] + f * (r[j] - r[i]) for r in self._rows)
