@@ -74,3 +74,41 @@ def euler_rates_matrix_dot(phi: float, theta: float, phi_dot: float, theta_dot: 
 def skew(v: Vec) -> Vec:
     """Skew-symmetric matrix ``[v]x`` with ``skew(a) @ b == cross(a, b)``."""
     return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+def matrix_to_quat(R: Vec) -> Vec:
+    """Unit quaternion ``(w, x, y, z)``, w >= 0, of the rotation matrix ``R`` (Shepperd's method).
+
+    Same convention as :func:`quat_to_matrix`: ``R`` takes rotated-frame components to reference-frame
+    components.
+    """
+    m = np.asarray(R, dtype=float)
+    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    cands = np.array([tr, m[0, 0], m[1, 1], m[2, 2]])
+    k = int(np.argmax(cands))
+    if k == 0:
+        w = 0.5 * np.sqrt(1.0 + tr)
+        q = np.array([w, (m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w), (m[1, 0] - m[0, 1]) / (4 * w)])
+    elif k == 1:
+        x = 0.5 * np.sqrt(1.0 + 2 * m[0, 0] - tr)
+        q = np.array([(m[2, 1] - m[1, 2]) / (4 * x), x, (m[0, 1] + m[1, 0]) / (4 * x), (m[0, 2] + m[2, 0]) / (4 * x)])
+    elif k == 2:
+        y = 0.5 * np.sqrt(1.0 + 2 * m[1, 1] - tr)
+        q = np.array([(m[0, 2] - m[2, 0]) / (4 * y), (m[0, 1] + m[1, 0]) / (4 * y), y, (m[1, 2] + m[2, 1]) / (4 * y)])
+    else:
+        z = 0.5 * np.sqrt(1.0 + 2 * m[2, 2] - tr)
+        q = np.array([(m[1, 0] - m[0, 1]) / (4 * z), (m[0, 2] + m[2, 0]) / (4 * z), (m[1, 2] + m[2, 1]) / (4 * z), z])
+    q = q / np.linalg.norm(q)
+    return -q if q[0] < 0 else q
+
+
+def quat_to_matrix(q: Vec) -> Vec:
+    """Rotation matrix of the unit quaternion ``(w, x, y, z)`` (rotated-frame to reference-frame)."""
+    w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
