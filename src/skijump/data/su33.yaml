@@ -1,0 +1,25 @@
+title: Su-33-class carrier fighter (airframe, mass properties, controls, holdback, integration step)
+sources:
+  datasheet: /work/shared/reference/physics-datasheet.md section 1.1
+  dcs: "Quaggles/dcs-lua-datamine:_G/db/Units/Planes/Plane/Su-33.lua"
+  fgfs: "xcvb85/Su-27:Systems/jsb-aerodynamics.xml (mean chord)"
+notes: >
+  Inertia is the datasheet's estimate (F/A-18 HARV radii of gyration scaled to Su-33 span and length, at
+  28 t), scaled in proportion to the takeoff mass. The aerodynamic coefficients are those of the F-14A
+  (f14a_aero.yaml), used on the Su-33 geometry. The takeoff mass is a scenario parameter.
+mass_kg: {value: 28000.0, unit: kg, source: "datasheet 1.1 recommended ski-jump baseline (26-30 t)", tag: EST}
+ref_mass_kg: {value: 28000.0, unit: kg, source: "mass of the inertia estimate (datasheet 1.1)", tag: EST}
+inertia_ref_kg_m2: {value: [96000.0, 586000.0, 679000.0, -12000.0], unit: "kg*m^2", source: "datasheet 1.1 (Ixx, Iyy, Izz, Ixz at 28 t, F/A-18 HARV radii scaled)", tag: EST}
+wing_area_m2: {value: 62.0, unit: "m^2", source: "DCS Su-33 (datasheet 1.1)", tag: DOC}
+span_m: {value: 14.7, unit: m, source: "DCS Su-33 (datasheet 1.1)", tag: DOC}
+chord_m: {value: 4.2, unit: m, source: "FlightGear xcvb85 Su-27 c-bar (datasheet 1.1, unvalidated hobby model)", tag: DOC}
+wing_ref_x_m: {value: 0.0, unit: m, source: "ground-effect reference point at the c.m. (mid wing)", tag: EST}
+wing_ref_z_m: {value: 0.0, unit: m, source: "ground-effect reference point at the c.m. (mid wing)", tag: EST}
+air_density_kg_m3: {value: 1.225, unit: kg/m^3, source: "ISA sea level", tag: REC}
+gravity_m_s2: {value: 9.80665, unit: m/s^2, source: "standard gravity", tag: REC}
+stab_up_deg: {value: 15.0, unit: deg, source: "stabilator trailing-edge-up travel used by full aft stick", tag: EST}
+stab_down_deg: {value: 10.0, unit: deg, source: "stabilator trailing-edge-down travel used by full forward stick", tag: EST}
+aileron_deg: {value: 20.0, unit: deg, source: "roll-control travel at full lateral stick", tag: EST}
+holdback_stiffness_n_m: {value: 1.0e+7, unit: N/m, source: "deck restraint panels at each main wheel, stiff (2 cm at full thrust)", tag: EST}
+holdback_damping_n_s_m: {value: 5.0e+5, unit: N*s/m, source: "about 0.5 of critical for the aircraft on the restraint", tag: EST}
+inner_step_s: {value: 0.001, unit: s, source: "RK4 inner step: gear modes up to ~900 rad/s (stops) need <= 2 ms; 1 ms checked by step halving", tag: EST}
