@@ -3,6 +3,7 @@
     ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network]
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
+    ./skijump clock pause|resume|step N|status [--domain-id N]
 
 Every subcommand answers ``--help``. Errors are printed as one line naming what was wrong (exit
 code 2 for bad input, 1 for a failed run), never a traceback.
@@ -67,6 +68,16 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return bench_lockstep.main(args)
 
 
+def cmd_clock(args: argparse.Namespace) -> int:
+    from skijump.tools import clockctl
+
+    if args.domain_id is None:
+        args.domain_id = _default_domain()
+    if args.action == "step" and (args.n is None or args.n < 1):
+        raise ConfigError("n", "step needs a number of steps N >= 1")
+    return clockctl.main(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="skijump", description="Carrier-based aircraft ski-jump takeoff simulation (ROS 2 Jazzy).")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -82,6 +93,13 @@ def build_parser() -> argparse.ArgumentParser:
     check = sub.add_parser("check", help="validate a scenario file and exit")
     check.add_argument("scenario", type=Path)
     check.set_defaults(func=cmd_check)
+
+    clock = sub.add_parser("clock", help="control a running lockstep clock: pause, resume, step N, status")
+    clock.add_argument("action", choices=["pause", "resume", "step", "status"])
+    clock.add_argument("n", nargs="?", type=int, help="for step: how many steps to run before pausing again")
+    clock.add_argument("--domain-id", type=_domain_id, help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")
+    clock.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the clock (default 10)")
+    clock.set_defaults(func=cmd_clock)
 
     bench = sub.add_parser("bench", help="benchmarks that print figures")
     bench.add_argument("what", choices=["lockstep"], help="lockstep: steps/s with 1, 2, 4 participants vs an rclpy ping-pong")

@@ -97,6 +97,9 @@ def _plain(v: Any) -> Any:
     return v
 
 
+_RESERVED = frozenset({"items", "keys", "values", "get", "to_dict"})
+
+
 class Spec:
     """Base of all field specifications."""
 
@@ -270,6 +273,11 @@ class Section(Spec):
     fields: Mapping[str, Spec] = field(default_factory=dict)
     data_file: str | None = None
     default: Any = None  # sections default to their fields' defaults
+
+    def __post_init__(self) -> None:
+        clash = sorted(set(self.fields) & _RESERVED)
+        if clash:  # a programming error in a schema, caught at import time
+            raise TypeError(f"section {self.doc!r}: field name(s) {clash} clash with Config methods")
 
     def validate(self, value: Any, path: str) -> Config:
         if value is None:

@@ -28,7 +28,7 @@ class ProbeNode(LockstepNode):
         self.log: IO[str] | None = None
         if out is not None:
             out.mkdir(parents=True, exist_ok=True)
-            self.log = (out / f"probe_{name}.jsonl").open("w", encoding="utf-8")
+            self.log = (out / f"probe_{name}.jsonl").open("w", encoding="utf-8", buffering=1)
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         if self.work_s:
