@@ -138,6 +138,10 @@ class LsoStatus:
     deck_pitch: float  # measured now, rad
     deck_roll: float  # measured now, rad
     wind_over_deck: float  # m/s
+    realized_exit_time: float = float("nan")  # sim time of the actual ramp exit seen by the LSO, s
+    realized_deck_pitch: float = float("nan")  # rad, deck pitch at the actual exit
+    realized_deck_pitch_rate: float = float("nan")  # rad/s
+    realized_heave_rate: float = float("nan")  # m/s (up positive)
 
 
 EVENT_KINDS = ("release", "ramp_entry", "ramp_exit", "lowest_point", "max_aoa", "touchdown", "end")

@@ -1,0 +1,28 @@
+# The paper's example (Wang, Wang & Qu 2013, section 6.1): Varyag deck, 55 m ramp, carrier at 12.86 m/s,
+# Sea State 4. Physics sections (aircraft engineer); the lead adds sim / clock / nodes.
+#
+# Tuning (in-process runner, seed 1): ramp entry 6.7 s and deck exit 8.2 s after release, as in the paper,
+# come out at the DCS aft takeoff position "long" (189.9 m run to the lip, DOC), the DCS maximum mass
+# 33 000 kg (DOC; J-15 MTOW 32.5 t) and the DCS full-afterburner thrust table times 0.96 (EST: installation
+# and hot-deck losses). Measured figures: see tests/unit/test_runner.py and the engineer's report.
+name: paper_sea_state_4
+description: >
+  Su-33-class ski-jump takeoff from the Varyag (55 m ramp, 12 deg), carrier at 12.86 m/s in Sea State 4,
+  full afterburner, stick pull at the ramp exit, launch by the LSO's safest-window policy.
+seed: 1
+carrier:
+  speed_mps: 12.86        # paper section 6.1
+  model: sea
+  sea_state: 4
+deck: {}                  # Kuznetsov/Varyag defaults: 12 deg, 55 m horizontal circular ramp
+airwake: {}               # SS4 natural wind 9.77 m/s from ahead + MIL-F-8785C airwake (defaults)
+aircraft:
+  mass_kg: {value: 33000.0, unit: kg, source: "DCS Su-33 M_max (datasheet 1.1); tuned for the 6.7/8.2 s timeline", tag: DOC}
+  position: long          # DCS aft position, 189.9 m to the lip
+  engine:
+    thrust_scale: {value: 0.96, unit: "-", source: "installed/hot-deck losses, tuned for the paper's timeline", tag: EST}
+pilot:
+  throttle: 1.0           # full afterburner (Table 1)
+  pull_delay_s: 0.0       # B-/C-: pull at the ramp exit; 1.0 for B+/C+
+lso:
+  policy: safest          # bow_up (state B) / bow_down (state C) for Table 1

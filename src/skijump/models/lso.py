@@ -1,0 +1,201 @@
+"""Launch decision (the LSO / deck commander of the paper's Fig. 3): predict the deck at the exit, decide.
+
+Sampling: deck pitch theta (rad) and heave zeta (m, up positive, = -z_I of S) every ``sample_period_s``
+from the carrier states the LSO is given, over the last ``window_s``. With ``prehistory`` the LSO has
+watched the deck for one window before t0 (it samples the scenario's own carrier motion at t < 0,
+which is a pure function of time), so a decision is possible soon after the start.
+
+Prediction (``ARPredictor``): an autoregressive model x_k = sum_{i=1..p} a_i x_{k-i} (+ mean) fitted
+by least squares to the window, refitted every ``refit_period_s``, iterated forward to the predicted
+exit time t_x = t + T_run, T_run = sqrt(2 d / a_run) (d: main-axle run to the lip, a_run: the mean
+run acceleration, a configured figure). Pitch rate and heave rate at t_x by central differences of
+the predicted series.
+
+Policy (launch when all gates pass and the policy's condition holds at the predicted exit):
+- ``bow_up`` (the paper's state B): predicted pitch rate >= rate_fraction * sigma_rate
+- ``bow_down`` (state C): predicted pitch rate <= -rate_fraction * sigma_rate
+- ``safest``: predicted upward lip velocity (heave rate + pitch rate * lip_x) >= 0 and
+  |predicted pitch| <= rate_fraction * sigma_pitch (deck near level and rising)
+- ``immediate``: as soon as ready and the gates pass
+sigma_rate, sigma_pitch: standard deviations over the window (the deck's own scale).
+Gates (measured now): |pitch| <= max_pitch, |roll| <= max_roll, |heave rate| <= max_heave_rate,
+wind over deck (the aircraft's airspeed at the holdback) >= min_wod; aircraft ready; at least
+``min_hold_s`` since t0. The realized deck state at the actual exit (aircraft phase "airborne") is
+reported next to the prediction. Units SI (config angles in degrees).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from skijump.models.states import AircraftState, CarrierState, LaunchCommand, LsoStatus
+from skijump.params import Choice, Flag, Number, Section
+
+SPEC = Section(
+    "launch decision (LSO)",
+    {
+        "policy": Choice(("bow_up", "bow_down", "safest", "immediate"), default="safest",
+                         doc="deck state wanted at the ramp exit"),
+        "min_hold_s": Number("s", 0.0, 600.0, default=2.0, doc="earliest launch after t0 (trim settling)"),
+        "sample_period_s": Number("s", 0.01, 1.0, default=0.1, doc="deck sampling period"),
+        "window_s": Number("s", 5.0, 600.0, default=40.0, doc="fitting window"),
+        "ar_order": Number("-", 1, 40, default=10, integer=True, doc="AR model order p"),
+        "refit_period_s": Number("s", 0.05, 60.0, default=1.0, doc="refit period"),
+        "prehistory": Flag(default=True, doc="deck watched for one window before t0"),
+        "run_acceleration_m_s2": Number("m/s^2", 0.5, 20.0, default=5.7,
+                                        doc="mean run acceleration for the predicted exit time"),
+        "rate_fraction": Number("-", 0.0, 3.0, default=0.7, doc="policy threshold in units of the window's sigma"),
+        "max_pitch_deg": Number("deg", 0.0, 20.0, default=3.0, doc="gate on |deck pitch|"),
+        "max_roll_deg": Number("deg", 0.0, 30.0, default=5.0, doc="gate on |deck roll|"),
+        "max_heave_rate_m_s": Number("m/s", 0.0, 10.0, default=2.0, doc="gate on |heave rate|"),
+        "min_wod_m_s": Number("m/s", 0.0, 60.0, default=8.0, doc="gate on wind over deck"),
+    },
+)
+
+
+class ARPredictor:
+    """Least-squares AR(p) model with mean, fitted to a uniformly sampled record."""
+
+    def __init__(self, order: int) -> None:
+        self.p = order
+        self.a = np.zeros(order)
+        self.mean = 0.0
+
+    def fit(self, x) -> None:
+        x = np.asarray(x, dtype=float)
+        self.mean = float(x.mean())
+        d = x - self.mean
+        p = self.p
+        if len(d) <= 2 * p:
+            self.a = np.zeros(p)
+            return
+        X = np.column_stack([d[p - i - 1: len(d) - i - 1] for i in range(p)])
+        self.a, *_ = np.linalg.lstsq(X, d[p:], rcond=None)
+
+    def predict(self, x, n: int) -> np.ndarray:
+        """The next n samples after the record x (its last p values seed the recursion)."""
+        hist = [float(v) - self.mean for v in np.asarray(x, dtype=float)[-self.p:]]
+        a = [float(v) for v in self.a]
+        out = []
+        for _ in range(n):
+            v = sum(ai * hist[-1 - i] for i, ai in enumerate(a))
+            hist.append(v)
+            out.append(v + self.mean)
+        return np.array(out)
+
+
+class Lso:
+    """The launch decision (module docstring)."""
+
+    def __init__(self, cfg, deck, carrier_motion=None) -> None:
+        self.cfg = cfg
+        self.deck = deck
+        self.ts = cfg.sample_period_s
+        self.n_win = int(round(cfg.window_s / self.ts))
+        self.pitch: list[float] = []
+        self.heave: list[float] = []
+        self.k_next = 0  # index of the next sample time k * ts
+        if cfg.prehistory and carrier_motion is not None:
+            for k in range(-self.n_win, 0):
+                c = carrier_motion.state(k * self.ts)
+                self._add(c)
+        self.ar_pitch = ARPredictor(cfg.ar_order)
+        self.ar_heave = ARPredictor(cfg.ar_order)
+        self.t_fit = -math.inf
+        self.released = False
+        self.t_release = math.nan
+        self.t_exit = math.nan
+        self.realized = (math.nan, math.nan, math.nan)
+        self.pred = (math.nan, math.nan, math.nan, math.nan)
+
+    @classmethod
+    def from_config(cls, cfg, deck, carrier_motion=None) -> Lso:
+        return cls(cfg, deck, carrier_motion)
+
+    def _add(self, c: CarrierState) -> None:
+        self.pitch.append(float(c.euler[1]))
+        self.heave.append(-float(c.position_I[2]))
+        if len(self.pitch) > self.n_win:
+            del self.pitch[0], self.heave[0]
+
+    def _predict(self, t: float, t_run: float) -> tuple[float, float, float, float]:
+        """(exit time, pitch, pitch rate, heave rate) predicted at t + t_run."""
+        t_last = (self.k_next - 1) * self.ts
+        n = max(2, int(math.ceil((t + t_run - t_last) / self.ts)) + 2)
+        pp = self.ar_pitch.predict(self.pitch, n)
+        hh = self.ar_heave.predict(self.heave, n)
+        tau = (t + t_run - t_last) / self.ts  # in samples after the last one (index 0 <-> tau 1)
+        i = min(max(int(tau) - 1, 1), n - 2)
+        f = tau - 1 - i
+        pitch = pp[i] + f * (pp[i + 1] - pp[i])
+        rate = (pp[i + 1] - pp[i - 1]) / (2 * self.ts)
+        hrate = (hh[i + 1] - hh[i - 1]) / (2 * self.ts)
+        return t + t_run, float(pitch), float(rate), float(hrate)
+
+    def step(self, t: float, carrier: CarrierState, ac: AircraftState) -> tuple[LaunchCommand, LsoStatus]:
+        c = self.cfg
+        while self.k_next * self.ts <= t + 1e-9:
+            self._add(carrier)  # the state at the step time stands for the sample at or just before it
+            self.k_next += 1
+        pitch, roll = float(carrier.euler[1]), float(carrier.euler[0])
+        heave_rate = -float(carrier.velocity_I[2])
+        wod = ac.airspeed
+        if ac.phase == "airborne" and not math.isfinite(self.t_exit):
+            self.t_exit = t
+            self.realized = (pitch, float(carrier.euler_rate[1]), heave_rate)
+        action, reason, go = "none", "", False
+        if not self.released:
+            if t - self.t_fit >= c.refit_period_s - 1e-9:
+                self.ar_pitch.fit(self.pitch)
+                self.ar_heave.fit(self.heave)
+                self.t_fit = t
+            # run from the c.m. (0.6 m ahead of the main axles: ~0.01 s on the predicted exit time)
+            d = max(self.deck.lip_x - float(ac.position_S[0]), 0.0)
+            t_run = math.sqrt(2.0 * d / c.run_acceleration_m_s2)
+            self.pred = self._predict(t, t_run)
+            go, reason = self._decide(t, ac, pitch, roll, heave_rate, wod)
+            action = "launch" if go else "hold"
+            if go:
+                self.released = True
+                self.t_release = t
+        else:
+            go, reason = True, "launched"
+        tx, pp, pr, ph = self.pred
+        status = LsoStatus(t=t, go=go, reason=reason, predicted_exit_time=tx, predicted_deck_pitch=pp,
+                           predicted_deck_pitch_rate=pr, predicted_heave_rate=ph, deck_pitch=pitch,
+                           deck_roll=roll, wind_over_deck=wod, realized_exit_time=self.t_exit,
+                           realized_deck_pitch=self.realized[0], realized_deck_pitch_rate=self.realized[1],
+                           realized_heave_rate=self.realized[2])
+        return LaunchCommand(t=t, action=action, source="automatic", reason=reason), status
+
+    def _decide(self, t, ac, pitch, roll, heave_rate, wod) -> tuple[bool, str]:
+        c = self.cfg
+        if ac.phase != "holdback":
+            return False, "aircraft not on the holdback"
+        if not ac.ready:
+            return False, "aircraft not ready"
+        if t < c.min_hold_s - 1e-9:
+            return False, "settling on the holdback"
+        if abs(pitch) > math.radians(c.max_pitch_deg):
+            return False, "deck pitch gate"
+        if abs(roll) > math.radians(c.max_roll_deg):
+            return False, "deck roll gate"
+        if abs(heave_rate) > c.max_heave_rate_m_s:
+            return False, "heave rate gate"
+        if wod < c.min_wod_m_s:
+            return False, "wind over deck below minimum"
+        if c.policy == "immediate":
+            return True, "ready, gates passed"
+        _, pp, pr, ph = self.pred
+        sig_p = float(np.std(self.pitch)) if self.pitch else 0.0
+        sig_r = float(np.std(np.diff(self.pitch))) / self.ts if len(self.pitch) > 2 else 0.0
+        k = c.rate_fraction
+        if c.policy == "bow_up":
+            return (pr >= k * sig_r, "predicted bow up at exit" if pr >= k * sig_r else "waiting for bow up at exit")
+        if c.policy == "bow_down":
+            return (pr <= -k * sig_r, "predicted bow down at exit" if pr <= -k * sig_r else "waiting for bow down at exit")
+        lip_up = ph + pr * self.deck.lip_x
+        ok = lip_up >= 0.0 and abs(pp) <= k * sig_p
+        return ok, "predicted deck level and rising at exit" if ok else "waiting for a level, rising deck at exit"

@@ -1,0 +1,163 @@
+"""In-process runner: the whole scenario in one process, no ROS, with the steppers' schedule.
+
+``run(scenario)`` builds the five steppers (``skijump.sim.steppers``), loops the macro-step schedule
+from t = 0 to ``sim.end_time_s`` (or until a wheel reaches the sea), and returns a :class:`RunResult`
+with the time histories the paper plots (its Figs. 5-13; Figs. 14-18 compare several runs) and the
+events. ``scenario_from_sections`` builds a scenario object from plain dicts of the model sections
+(validated with each module's SPEC) for tests and batch runs; the lead's scenario loader gives the
+same attributes.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from types import SimpleNamespace
+
+import numpy as np
+
+from skijump.models import aircraft, airwake, carrier_motion, deck, lso, pilot
+from skijump.models.states import GEAR_NAMES, PHASES, Event, LsoStatus
+from skijump.sim.steppers import AircraftStepper, AirwakeStepper, CarrierStepper, LsoStepper, PilotStepper
+
+SECTIONS = {"carrier": carrier_motion.SPEC, "deck": deck.SPEC, "airwake": airwake.SPEC,
+            "aircraft": aircraft.SPEC, "pilot": pilot.SPEC, "lso": lso.SPEC}
+
+HISTORY_DOC = {
+    "t": "sim time, s",
+    "phase": "phase index into states.PHASES",
+    "carrier_pitch": "deck pitch, rad (bow up +) [Fig. 5]",
+    "carrier_roll": "deck roll, rad [Fig. 6]",
+    "carrier_heave": "heave of S, m (up +)",
+    "x_S": "c.m. x relative to the carrier's centre S, m",
+    "x_I": "c.m. x in I, m [Fig. 7 abscissa]",
+    "height": "c.m. height above the mean sea surface, m [Fig. 7]",
+    "height_above_deck": "lowest wheel above the deck, m (nan past the bow)",
+    "speed_deck": "speed relative to the deck |ds_BS/dt|, m/s [Fig. 8]",
+    "speed_I": "inertial speed, m/s [Fig. 8]",
+    "airspeed": "airspeed, m/s [Fig. 8, 15]",
+    "alpha": "angle of attack, rad [Fig. 9, 16]",
+    "pitch": "pitch attitude relative to I, rad [Fig. 10, 17]",
+    "pitch_deck": "pitch relative to the deck (S), rad",
+    "flight_path": "inertial flight-path angle, rad [Fig. 11, 18]",
+    "load_factor": "normal load factor n_z, -",
+    "stroke_*": "strut strokes (nose, right_main, left_main), m [Fig. 12]",
+    "tyre_*": "tyre deflections, m [Fig. 13]",
+    "normal_*": "tyre normal forces, N",
+    "strut_*": "strut forces, N",
+    "stick_pitch": "pilot stick (+ aft), -",
+    "throttle": "throttle, -",
+    "wind_u_I": "wind x_I, m/s",
+    "wind_w_I": "wind z_I (down +), m/s",
+}
+
+
+def scenario_from_sections(sections: dict | None = None, seed: int = 1, dt: float = 0.01,
+                           end_time: float = 15.0):
+    """A scenario object (attributes seed, sim, carrier, deck, airwake, aircraft, pilot, lso) from
+    plain dicts of the model sections, each validated with its module's SPEC (missing: defaults)."""
+    sections = sections or {}
+    vals = {k: spec.validate(sections.get(k, {}), k) for k, spec in SECTIONS.items()}
+    return SimpleNamespace(seed=int(seed), sim=SimpleNamespace(dt_s=float(dt), end_time_s=float(end_time)), **vals)
+
+
+@dataclass
+class RunResult:
+    """Time histories (numpy arrays, one sample per macro step, t_0 .. t_N) and events of one run."""
+
+    histories: dict[str, np.ndarray]
+    events: list[Event]
+    lso_final: LsoStatus | None
+    wall_time_s: float
+    dt: float
+    notes: dict = field(default_factory=dict)
+
+    @property
+    def t(self) -> np.ndarray:
+        return self.histories["t"]
+
+    def event(self, kind: str) -> Event | None:
+        """The first event of ``kind`` (or None)."""
+        return next((e for e in self.events if e.kind == kind), None)
+
+    def since_release(self, kind: str) -> float:
+        """Time of the first ``kind`` event after the release, s (nan if either is missing)."""
+        r, e = self.event("release"), self.event(kind)
+        return e.t - r.t if (r and e) else math.nan
+
+
+def run(scenario, end_time: float | None = None, dt: float | None = None) -> RunResult:
+    """Run ``scenario`` in-process (see module docstring)."""
+    dt = float(dt if dt is not None else scenario.sim.dt_s)
+    end = float(end_time if end_time is not None else scenario.sim.end_time_s)
+    wall0 = time.perf_counter()
+    carrier_s = CarrierStepper(scenario)
+    airwake_s = AirwakeStepper(scenario)
+    pilot_s = PilotStepper(scenario)
+    lso_s = LsoStepper(scenario)
+    aircraft_s = AircraftStepper(scenario)
+    n_steps = int(math.ceil(end / dt - 1e-9))
+    ac, gear = aircraft_s.state, aircraft_s.gear
+    names = ["t", "phase", "carrier_pitch", "carrier_roll", "carrier_heave", "x_S", "x_I", "height",
+             "height_above_deck", "speed_deck", "speed_I", "airspeed", "alpha", "pitch", "pitch_deck",
+             "flight_path", "load_factor", "stick_pitch", "throttle", "wind_u_I", "wind_w_I"]
+    for g in GEAR_NAMES:
+        names += [f"stroke_{g}", f"tyre_{g}", f"normal_{g}", f"strut_{g}"]
+    H = {k: np.full(n_steps + 1, np.nan) for k in names}
+    events: list[Event] = []
+    status = None
+    carrier = pil = wind = None
+
+    def record(k: int, ac, gear, carrier, pil, wind) -> None:
+        H["t"][k] = ac.t
+        H["phase"][k] = PHASES.index(ac.phase)
+        if carrier is not None:
+            H["carrier_pitch"][k] = carrier.euler[1]
+            H["carrier_roll"][k] = carrier.euler[0]
+            H["carrier_heave"][k] = -carrier.position_I[2]
+        H["x_S"][k] = ac.position_S[0]
+        H["x_I"][k] = ac.position_I[0]
+        H["height"][k] = ac.height_above_sea
+        H["height_above_deck"][k] = ac.height_above_deck
+        H["speed_deck"][k] = float(np.linalg.norm(ac.velocity_S))
+        H["speed_I"][k] = float(np.linalg.norm(ac.velocity_I))
+        H["airspeed"][k] = ac.airspeed
+        H["alpha"][k] = ac.alpha
+        H["pitch"][k] = ac.euler_I[1]
+        H["pitch_deck"][k] = ac.euler_S[1]
+        H["flight_path"][k] = ac.flight_path
+        H["load_factor"][k] = ac.load_factor
+        if pil is not None:
+            H["stick_pitch"][k] = pil.stick_pitch
+            H["throttle"][k] = pil.throttle
+        if wind is not None:
+            H["wind_u_I"][k] = wind.total_I[0]
+            H["wind_w_I"][k] = wind.total_I[2]
+        for g, leg in zip(GEAR_NAMES, gear.legs, strict=True):
+            H[f"stroke_{g}"][k] = leg.stroke
+            H[f"tyre_{g}"][k] = leg.tyre_deflection
+            H[f"normal_{g}"][k] = leg.normal_force
+            H[f"strut_{g}"][k] = leg.strut_force
+
+    last = n_steps
+    for k in range(n_steps):
+        t = k * dt
+        carrier = carrier_s.step(t)
+        wind = airwake_s.step(t, ac, carrier)
+        pil = pilot_s.step(t, ac)
+        command, status = lso_s.step(t, carrier, ac)
+        record(k, ac, gear, carrier, pil, wind)
+        ac, gear, ev = aircraft_s.step(t, dt, carrier, wind, pil, command)
+        events.extend(ev)
+        if aircraft_s.ended:
+            last = k + 1
+            break
+    t_end = last * dt
+    # carrier at the last sample (the aircraft state there is already known)
+    record(last, ac, gear, carrier_s.step(t_end), pil, wind)
+    events.extend(aircraft_s.finish())
+    events.append(Event(t=t_end, kind="end", detail="sea" if aircraft_s.ended else "end time"))
+    events.sort(key=lambda e: e.t)
+    hist = {k: v[: last + 1] for k, v in H.items()}
+    return RunResult(hist, events, status, time.perf_counter() - wall0, dt)
