@@ -49,7 +49,7 @@ fi
 # 2. pinned packages
 if [ "$RELOCK" = 1 ]; then
   "$VENV/bin/pip" install -q -r "$ROOT/setup/requirements.in"
-  "$VENV/bin/pip" freeze --exclude-editable > "$LOCK"
+  "$VENV/bin/python" "$ROOT/setup/freeze_lock.py" > "$LOCK"
   say "rewrote $LOCK"
 fi
 stamp="$VENV/.skijump-lock.sha256"
