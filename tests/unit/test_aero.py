@@ -1,0 +1,84 @@
+"""Aerodynamics, ground effect and thrust against the data tables and geometric identities."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from skijump.models import aircraft as ac
+from skijump.models.aero import AERO_SPEC, ENGINE_SPEC, GROUND_EFFECT_SPEC, Aerodynamics, Engine, GroundEffect
+from skijump.models.deck import SPEC as DECK_SPEC
+from skijump.models.deck import Deck
+from skijump.models.states import CarrierState
+
+
+@pytest.fixture(scope="module")
+def aero() -> Aerodynamics:
+    ge = GroundEffect.from_config(GROUND_EFFECT_SPEC.validate({}, "ge"))
+    return Aerodynamics(AERO_SPEC.validate({"flaps_down": False, "cd_gear": 0.0}, "aero"), 62.0, 14.7, 4.2, ge)
+
+
+def test_table_points_reproduced_out_of_ground_effect(aero):
+    # F-14A table (datasheet 1.3): alpha 10 deg -> CL 1.013, CD 0.168, Cm 0.0048
+    CL, CD, Cm = aero.coefficients(math.radians(10.0), 0.0, 0.0, 5.0)
+    assert (CL, CD, Cm) == pytest.approx((1.013, 0.168, 0.0048), abs=1e-12)
+    # stabilator: -0.0140 /deg at 10 deg; pitch damping -18.0 per c q / 2V
+    _, _, Cm2 = aero.coefficients(math.radians(10.0), math.radians(-5.0), 0.01, 5.0)
+    assert Cm2 - Cm == pytest.approx(-0.0140 * -5.0 + -18.0 * 0.01, abs=1e-12)
+
+
+def test_lift_normal_and_drag_along_airspeed(aero):
+    u, v, w = 60.0, 3.0, 8.0
+    Fx, Fy, Fz, *_, V, alpha, beta, CL, CD = aero.forces(u, v, w, 0.0, 0.0, 0.0, 1.225, 5.0, 0.0, 0.0)
+    qS = 0.5 * 1.225 * V * V * 62.0
+    vhat = np.array([u, v, w]) / V
+    F = np.array([Fx, Fy, Fz])
+    Y = qS * aero.cy_b * beta
+    # drag opposes the airspeed; lift and side force (y_B) are normal to it except Y's own projection
+    assert F @ vhat == pytest.approx(-qS * CD + Y * vhat[1], rel=1e-12)
+    lift_dir = np.array([math.sin(alpha), 0.0, -math.cos(alpha)])
+    assert lift_dir @ vhat == pytest.approx(0.0, abs=1e-15)
+    assert alpha == pytest.approx(math.atan2(w, u))
+
+
+def test_ground_effect_tables_and_limits():
+    ge = GroundEffect.from_config(GROUND_EFFECT_SPEC.validate({}, "ge"))
+    assert ge.factors(0.15) == pytest.approx((1.116, 0.629))  # table row h/b 0.15 (datasheet 6)
+    assert ge.factors(0.25) == pytest.approx((0.5 * (1.124 + 1.105), 0.5 * (0.709 + 0.815)))  # linear
+    assert ge.factors(1.5) == (1.0, 1.0)
+    assert ge.factors(math.nan) == (1.0, 1.0)
+
+
+def test_ground_effect_vanishes_past_the_lip():
+    deck = Deck.from_config(DECK_SPEC.validate({}, "deck"))
+    model = ac.Aircraft(ac.SPEC.validate({}, "aircraft"), deck)
+    z = np.zeros(3)
+    h_cm = DECK_SPEC.validate({}, "deck").cm_height_wl_m  # S above the waterline: z_I(S) = -h_cm
+    c = CarrierState(0.0, np.array([0.0, 0.0, -h_cm]), z, z, z, z, z, z, np.eye(3))
+    st = ac.carrier_stages(c, 0.0, 1)[0]
+    y = [0.0] * 19
+    y[6] = 1.0
+    y[3] = 50.0
+    out = {}
+    # c.m. 2.5 m above the flat deck mid-deck, then 0.5 m past the lip at the same height above the lip
+    y[0], y[2] = deck.ramp_entry_x - 20.0, deck.flat_z - 2.5
+    model.rhs(y, st, (0, 0, 0), (0.0, 0.0, 0.0, False, 0, 0), out)
+    assert out["h_wing"] == pytest.approx(2.5)
+    y[0], y[2] = deck.lip_x + 0.5, deck.lip_z - 2.5
+    model.rhs(y, st, (0, 0, 0), (0.0, 0.0, 0.0, False, 0, 0), out)
+    # over the sea: the height is to the mean sea surface, > 1.1 span: factors exactly 1
+    assert out["h_wing"] > 1.1 * model.span
+    assert model.ge.factors(out["h_wing"] / model.span) == (1.0, 1.0)
+
+
+def test_thrust_table_and_offset_moment():
+    cfg = ENGINE_SPEC.validate({}, "engine")
+    e = Engine(cfg)
+    assert e.thrust(0.0, 1.0) == pytest.approx(208000.0)  # DCS full AB at M0 (datasheet 1.1)
+    assert e.thrust(0.2 * 340.29, 1.0) == pytest.approx(211000.0)
+    assert e.thrust(0.0, cfg.throttle_mil) == pytest.approx(126000.0)  # military
+    Fx, Fz, My = e.force_moment(200e3)
+    assert (Fx, Fz) == (200e3, 0.0)
+    assert My == pytest.approx(0.257 * 200e3)  # nose-up moment of the thrust line below the c.m.

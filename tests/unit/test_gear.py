@@ -1,0 +1,141 @@
+"""Strut and tyre against the polytropic closed form, an independent solve_ivp drop test and energy."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from skijump.models import gear
+from skijump.models.aircraft import rk4_step
+
+G = 9.80665
+
+
+@pytest.fixture(scope="module")
+def main_leg() -> gear.Leg:
+    return gear.LandingGear.from_config(gear.SPEC.validate({}, "aircraft.gear")).legs[1]
+
+
+def test_static_stroke_is_polytropic_solution(main_leg):
+    st = main_leg.strut
+    cfg = gear.MAIN_SPEC.validate({}, "main")
+    for load in (50e3, 120e3, 200e3):
+        s = st.static_stroke(load)
+        # independent closed form from the data file values: p0 A (V0/(V0 - A s))^n = F
+        s_cf = cfg.gas_volume_m3 / cfg.air_area_m2 * (1 - (cfg.preload_pa * cfg.air_area_m2 / load) ** (1 / cfg.polytropic_n))
+        assert s == pytest.approx(s_cf, rel=1e-12)
+        assert st.force(s, 0.0) == pytest.approx(load, rel=1e-12)  # at rest only the air spring acts
+    assert st.static_stroke(0.5 * st.p0A) == 0.0  # below the preload the strut sits on its top-out stop
+
+
+def test_damping_orifice_smaller_on_rebound(main_leg):
+    st = main_leg.strut
+    s = 0.2
+    comp = st.force(s, 1.0) - st.air_force(s) - st.friction_force(s, 1.0, 0.0)
+    reb = st.force(s, -1.0) - st.air_force(s) - st.friction_force(s, -1.0, 0.0)
+    cfg = gear.MAIN_SPEC.validate({}, "main")
+    assert -reb / comp == pytest.approx(1 / cfg.rebound_area_ratio**2, rel=1e-12)  # F ~ 1/A_o^2
+
+
+# --- drop test: sprung mass M on the strut, unsprung mass m on the tyre, dropped at v0 onto a flat deck
+
+M, V0, H0 = 14000.0, 3.0, 0.05  # sprung mass (kg), sink rate (m/s), initial tyre clearance (m)
+
+
+def reference_rhs(cfg):
+    """The same 2-dof equations written from the datasheet formulas, independent of gear.py."""
+    A, p0, Vg, n = cfg.air_area_m2, cfg.preload_pa, cfg.gas_volume_m3, cfg.polytropic_n
+    ch = cfg.oil_density_kg_m3 * cfg.oil_area_m2**3 / (2 * (cfg.discharge_coeff * cfg.orifice_area_m2) ** 2)
+    chr_ = ch / cfg.rebound_area_ratio**2
+    m, kt, ct = cfg.unsprung_mass_kg, cfg.tyre_stiffness_n_m, cfg.tyre_damping_n_s_m
+    S, kl, cl = cfg.stroke_m, cfg.stop_stiffness_n_m, cfg.stop_damping_n_s_m
+    mus, vf = cfg.seal_friction, cfg.friction_velocity_m_s
+
+    def strut(s, sd):
+        Fa = p0 * A * (Vg / (Vg - A * s)) ** n
+        F = Fa + (ch if sd >= 0 else chr_) * sd * abs(sd) + mus * Fa * math.tanh(sd / vf)
+        if s > S:
+            F += kl * (s - S) + cl * sd
+        elif s < 0:
+            F += kl * s + cl * sd
+        return F
+
+    def f(t, y):
+        zb, vb, zu, vu = y  # heights (up) of the sprung and unsprung masses' reference points, velocities
+        s, sd = zu - zb, vu - vb  # compression: unsprung rises relative to the body
+        d, dd = -zu, -vu  # tyre deflection (deck at zu = 0)
+        N = max(0.0, kt * d + ct * dd) if d > 0 else 0.0
+        Fs = strut(s, sd)
+        return [vb, (Fs - M * G) / M, vu, (N - Fs - m * G) / m]
+
+    return f, strut
+
+
+def test_drop_test_matches_solve_ivp_and_conserves_energy(main_leg):
+    cfg = gear.MAIN_SPEC.validate({}, "main")
+    st, ty, m = main_leg.strut, main_leg.tyre, main_leg.m
+    f_ref, _ = reference_rhs(cfg)
+
+    def f(y):
+        zb, vb, zu, vu, W = y
+        s, sd = zu - zb, vu - vb
+        N = ty.normal_force(-zu, -vu)
+        Fs = st.force(s, sd)
+        Fa = st.air_force(s)
+        # dissipated power: strut (oil + friction + stop damping) and tyre damping
+        P = (Fs - Fa - (st.k_l * (s - st.S) if s > st.S else st.k_l * s if s < 0 else 0.0)) * sd
+        # tyre: damping, and the spring energy lost when the clipped force N = max(0, .) is below k d
+        P += (N - ty.k * (-zu)) * (-vu) if zu < 0 else 0.0
+        return [vb, (Fs - M * G) / M, vu, (N - Fs - m * G) / m, P]
+
+    y = [H0, -V0, H0, -V0, 0.0]
+    h, T = 1e-4, 1.0
+    ts = np.arange(0, T + h / 2, h)
+    traj = [y]
+    for _ in ts[1:]:
+        y = rk4_step(lambda yy: f(yy), y, h, (), (), ())
+        traj.append(y)
+    traj = np.array(traj)
+    ref = solve_ivp(f_ref, (0, T), [H0, -V0, H0, -V0], t_eval=ts, rtol=1e-11, atol=1e-12, method="DOP853", max_step=1e-3)
+    # RK4 at 0.1 ms against an adaptive 8th-order solution: both far below 1e-5 m (the tyre deflection is ~0.1 m)
+    assert np.max(np.abs(traj[:, 0] - ref.y[0])) < 1e-5
+    assert np.max(np.abs(traj[:, 2] - ref.y[2])) < 1e-5
+    # energy: kinetic + gravity + air spring + tyre spring + dissipated work stays at its initial value
+    zb, vb, zu, vu, W = traj.T
+
+    def energy(i):
+        s = zu[i] - zb[i]
+        d = max(-zu[i], 0.0)
+        stop = 0.5 * st.k_l * (s - st.S) ** 2 if s > st.S else 0.5 * st.k_l * s * s if s < 0 else 0.0
+        return (0.5 * M * vb[i] ** 2 + 0.5 * m * vu[i] ** 2 + M * G * zb[i] + m * G * zu[i]
+                + st.air_energy(s) + 0.5 * ty.k * d * d + stop)
+
+    E0 = energy(0)
+    for i in range(0, len(ts), 500):
+        # relative 1e-6: RK4 truncation (h^4) and the kinks of the contact/stop switches
+        assert energy(i) + W[i] == pytest.approx(E0, rel=1e-6)
+    assert W[-1] > 0.3 * (0.5 * (M + m) * V0**2)  # the damper really absorbed a good part of the impact
+    assert np.all(np.diff(W) >= -1e-9)  # dissipation never returns energy
+
+
+def test_drop_settles_at_polytropic_static_stroke(main_leg):
+    st, ty, m = main_leg.strut, main_leg.tyre, main_leg.m
+
+    def f(y):
+        zb, vb, zu, vu = y
+        N = ty.normal_force(-zu, -vu)
+        Fs = st.force(zu - zb, vu - vb)
+        return [vb, (Fs - M * G) / M, vu, (N - Fs - m * G) / m]
+
+    y = [H0, -V0, H0, -V0]
+    for _ in range(40000):  # 8 s at 0.2 ms: oscillation damped out
+        y = rk4_step(f, y, 2e-4, (), (), ())
+    s = y[2] - y[0]
+    # at rest friction and damping vanish: the strut carries the sprung weight on its air spring alone;
+    # residual motion after 8 s is < 1e-6 m/s so the stroke agrees to 1e-5 m
+    assert abs(y[1]) < 1e-4
+    assert s == pytest.approx(st.static_stroke(M * G), abs=1e-5)
+    assert -y[2] == pytest.approx((M + m) * G / ty.k, abs=1e-5)  # tyre carries both masses

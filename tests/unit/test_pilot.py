@@ -1,0 +1,37 @@
+"""Pilot model: pre-pull stick, pull time after the exit (Table 1 delays), first-order lag."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from skijump.models.pilot import SPEC, Pilot
+from skijump.models.states import AircraftState
+
+
+def state(t, phase, theta=0.0, q=0.0):
+    z = np.zeros(3)
+    return AircraftState(t, phase, z, z, z, z, z, np.array([0.0, theta, 0.0]), np.array([0.0, q, 0.0]), 50.0,
+                         0.0, 0.0, 0.0, 1.0, 0.0, 20.0, False)
+
+
+@pytest.mark.parametrize("delay", [0.0, 1.0])
+def test_pull_starts_at_exit_plus_delay_through_lag(delay):
+    p = Pilot.from_config(SPEC.validate({"pull_delay_s": delay, "pre_pull_stick": -0.5, "lag_s": 0.3}, "pilot"))
+    dt, t = 0.01, 0.0
+    sticks = []
+    while t < 6.0:
+        phase = "airborne" if t >= 3.0 - 1e-9 else "ramp"
+        u = p.step(t, state(t, phase, theta=0.0))
+        assert u.throttle == 1.0
+        sticks.append((t, u.stick_pitch))
+        t = round(t + dt, 10)
+    s = dict(sticks)
+    assert s[2.99] == pytest.approx(-0.5)  # held forward until the exit
+    t_pull = 3.0 + delay
+    assert s[round(t_pull - 0.01, 2)] == pytest.approx(-0.5)
+    # command saturates at +1 (attitude error 14 deg * k_theta 4 > 1): lag 0.3 s -> 63 % after 0.3 s
+    u03 = s[round(t_pull + 0.3, 2)]
+    assert (u03 + 0.5) / 1.5 == pytest.approx(1 - math.exp(-0.3 / 0.3), abs=0.04)  # one step of phase

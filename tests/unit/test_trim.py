@@ -1,0 +1,59 @@
+"""Holdback trim: equilibrium to machine precision, stays at rest, strut strokes from statics."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from skijump.models import aircraft as ac
+from skijump.models.deck import SPEC as DECK_SPEC
+from skijump.models.deck import Deck
+from skijump.models.states import CarrierState
+from skijump.models.trim import trim_holdback
+
+G = 9.80665
+
+
+@pytest.fixture(scope="module")
+def setup():
+    deck = Deck.from_config(DECK_SPEC.validate({}, "deck"))
+    model = ac.Aircraft(ac.SPEC.validate({"mass_kg": 33000.0}, "aircraft"), deck)
+    z = np.zeros(3)
+    still = CarrierState(0.0, z, np.array([12.86, 0.0, 0.0]), z, z, z, z, z, np.eye(3))
+    return deck, model, still
+
+
+def test_trimmed_holdback_stays_at_rest(setup):
+    deck, model, still = setup
+    y0, anchors = trim_holdback(model, deck.start_x("long"), still, (0.0, 0.0, 0.0), 1.0, -0.6)
+    sim = ac.TakeoffDynamics(model, y0, anchors)
+    for _ in range(200):  # 2 s at full afterburner on the holdback
+        out, _ = sim.advance(0.01, still, (0.0, 0.0, 0.0), 1.0, -0.6, 0.0, False)
+    acc = [*out["acc_S"], *out["domega"], *out["sdd"]]
+    assert max(abs(a) for a in acc) < 1e-6  # the brief's criterion (m/s^2, rad/s^2)
+    assert max(abs(a - b) for a, b in zip(sim.y, y0)) < 1e-6
+    assert out["thrust"] > 190e3  # really at full afterburner
+    # the nose strut is compressed by the restraint's nose-down moment, more than without thrust
+    y_off, _ = trim_holdback(model, deck.start_x("long"), still, (0.0, 0.0, 0.0), 0.0, -0.6)
+    assert y0[13] > y_off[13] + 0.1
+
+
+def test_strut_strokes_match_lever_rule_loads(setup):
+    deck, model, _ = setup
+    z = np.zeros(3)
+    calm = CarrierState(0.0, z, z, z, z, z, z, z, np.eye(3))  # no wind over deck: no aero
+    y0, _ = trim_holdback(model, deck.start_x("long"), calm, (0.0, 0.0, 0.0), 0.0, 0.0)
+    nose, right, left = model.gear.legs
+    out = {}
+    model.rhs(y0, ac.carrier_stages(calm, 0.0, 1)[0], (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, False, 0.0, 0.0), out)
+    xn, xm = out["legs"][0][7].contact_x, out["legs"][1][7].contact_x
+    W = model.M * G
+    # statics on the level deck (vertical reactions, no friction at rest): lever rule about the contact
+    # points; strut load = tyre load - unsprung weight, projected on the strut axis (pitched by theta)
+    cos_t = np.cos(2 * np.arcsin(y0[8]))
+    Fn = (W * (y0[0] - xm) / (xn - xm) - nose.m * G) * cos_t
+    Fm = (0.5 * W * (xn - y0[0]) / (xn - xm) - right.m * G) * cos_t
+    # remaining error: the strut side load tilts the tyre force by < theta; well below 1 mm of stroke
+    assert y0[13] == pytest.approx(nose.strut.static_stroke(Fn), abs=1e-3)
+    assert y0[14] == pytest.approx(right.strut.static_stroke(Fm), abs=1e-3)
+    assert y0[15] == y0[14]
