@@ -23,3 +23,4 @@ float64 load_factor                          # normal load factor n_z (1 in leve
 float64 height_above_deck                    # lowest tyre above the deck surface below it (NaN past the bow), m
 float64 height_above_sea                     # c.m. above the mean sea surface, m
 bool ready                                   # trimmed at holdback and at full power: ready for launch
+uint32 event_count                           # how many /aircraft/events messages carry this step

@@ -10,3 +10,7 @@ float64 predicted_heave_rate          # deck heave rate predicted at exit, m/s (
 float64 deck_pitch                    # measured now, rad
 float64 deck_roll                     # measured now, rad
 float64 wind_over_deck                # measured now, m/s
+float64 realized_exit_time            # sim time of the actual ramp exit seen by the LSO, s (NaN before it)
+float64 realized_deck_pitch           # deck pitch at the actual exit, rad
+float64 realized_deck_pitch_rate      # its rate, rad/s
+float64 realized_heave_rate           # deck heave rate at the actual exit, m/s (up +)

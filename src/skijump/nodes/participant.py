@@ -47,15 +47,20 @@ class LockstepNode(Node):
         self._watchdog = self.create_timer(0.2, self._check, clock=self._steady)
 
     # -- for subclasses -------------------------------------------------------------------------
-    def add_input(self, name: str, msg_type: Any, topic: str, lag: int = 0) -> None:
-        """Require, for step k, the message on ``topic`` whose ``step`` field is k - lag."""
-        self.gate.declare(name, lag)
+    def add_input(self, name: str, msg_type: Any, topic: str, lag: int = 0, on_final: bool = False) -> None:
+        """Require, for step k, the message on ``topic`` whose ``step`` field is k - lag (at the
+        final tick only if ``on_final``)."""
+        self.gate.declare(name, lag, on_final)
 
         def on_msg(msg: Any) -> None:
             self.gate.on_input(name, int(msg.step), msg)
             self._run_ready()
 
         self.create_subscription(msg_type, topic, on_msg, topics.DATA_QOS)
+
+    def step_time(self, step: int) -> float:
+        """Sim time of a step, s, computed as the in-process runner does (k * dt)."""
+        return step * self.scenario.sim.dt_s
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         """Compute step ``step`` (sim time ``time_ns``) and publish its outputs."""

@@ -20,7 +20,7 @@ not silent corruption.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from skijump.errors import LockstepError
@@ -135,16 +135,19 @@ class StepGate:
     """A participant's view: releases step k when tick k and every declared input for k are held.
 
     Inputs are identified by name; each message carries the step it belongs to (its ``step``
-    field). ``lag`` lets an input for step k be the message of step k - lag.
+    field). ``lag`` lets an input for step k be the message of step k - lag; an input is awaited
+    at the final tick only if declared ``on_final``. ``extra(step, final)`` may add a condition
+    (e.g. a number of messages announced by another input).
     """
 
-    inputs: dict[str, int] = field(default_factory=dict)  # name -> lag
+    inputs: dict[str, tuple[int, bool]] = field(default_factory=dict)  # name -> (lag, on_final)
     last_step: int = -1
     tick: tuple[int, int, bool] | None = None  # (step, time_ns, final)
     held: dict[str, dict[int, object]] = field(default_factory=dict)
+    extra: Callable[[int, bool], bool] | None = None
 
-    def declare(self, name: str, lag: int = 0) -> None:
-        self.inputs[name] = lag
+    def declare(self, name: str, lag: int = 0, on_final: bool = False) -> None:
+        self.inputs[name] = (lag, on_final)
         self.held[name] = {}
 
     def on_tick(self, step: int, time_ns: int, final: bool) -> bool:
@@ -162,18 +165,24 @@ class StepGate:
             raise LockstepError(f"input {name!r} for step {step} arrived twice")
         self.held[name][step] = msg
 
+    def _needed(self, final: bool) -> list[tuple[str, int]]:
+        return [(n, lag) for n, (lag, on_final) in self.inputs.items() if on_final or not final]
+
     def ready(self) -> bool:
         if self.tick is None:
             return False
-        k = self.tick[0]
-        return all(k - lag < 0 or (k - lag) in self.held[n] for n, lag in self.inputs.items())
+        k, _, final = self.tick
+        if not all(k - lag < 0 or (k - lag) in self.held[n] for n, lag in self._needed(final)):
+            return False
+        return self.extra is None or self.extra(k, final)
 
     def take(self) -> tuple[tuple[int, int, bool], dict[str, object | None]]:
-        """Consume the current tick and its inputs (None for inputs before step 0)."""
+        """Consume the current tick and its inputs (None for inputs not held: before step 0, or
+        not awaited at the final tick)."""
         assert self.tick is not None and self.ready()
         tick, k = self.tick, self.tick[0]
-        got = {n: self.held[n].pop(k - lag, None) for n, lag in self.inputs.items()}
-        for n, lag in self.inputs.items():  # drop anything older (it can no longer be used)
+        got = {n: self.held[n].pop(k - lag, None) for n, (lag, _) in self.inputs.items()}
+        for n, (lag, _) in self.inputs.items():  # drop anything older (it can no longer be used)
             for s in [s for s in self.held[n] if s < k - lag]:
                 del self.held[n][s]
         self.last_step, self.tick = k, None

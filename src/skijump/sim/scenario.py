@@ -40,6 +40,12 @@ MODEL_SECTIONS = {
 # node kind -> module run as the node's process (python -m <module>)
 NODE_KINDS = {
     "probe": "skijump.nodes.probe",
+    "carrier": "skijump.nodes.carrier",
+    "airwake": "skijump.nodes.airwake",
+    "aircraft": "skijump.nodes.aircraft",
+    "pilot": "skijump.nodes.pilot",
+    "lso": "skijump.nodes.lso",
+    "recorder": "skijump.nodes.recorder",
 }
 
 _ROS_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]{0,62}$")
@@ -60,6 +66,7 @@ NODE = Section(
         "name": NodeName(doc="unique node name"),
         "kind": Choice(tuple(sorted(NODE_KINDS)), doc="what the node runs"),
         "work_ms": Number("ms", 0.0, 1000.0, default=0.0, doc="probe only: busy time per step (benchmarks)"),
+        "storage": Choice(("mcap", "sqlite3"), default="mcap", doc="recorder only: bag storage format"),
     },
 )
 

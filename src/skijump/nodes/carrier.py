@@ -1,0 +1,37 @@
+"""Carrier-motion node: publishes the deck state (``/carrier/deck_state``) of every step, t_0..t_N.
+
+Thin adapter over :class:`skijump.sim.steppers.CarrierStepper` (no inputs: the carrier's motion
+is independent of the aircraft, as in the paper).
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from skijump_interfaces.msg import DeckState
+
+from skijump.nodes import topics
+from skijump.nodes.convert import carrier_to_msg
+from skijump.nodes.participant import LockstepNode
+from skijump.nodes.runtime import run_node
+from skijump.params import Config
+from skijump.sim.steppers import CarrierStepper
+
+
+class CarrierNode(LockstepNode):
+    def __init__(self, name: str, scenario: Config) -> None:
+        super().__init__(name, scenario)
+        self.stepper = CarrierStepper(scenario)
+        self.pub = self.create_publisher(DeckState, topics.DECK_STATE, topics.DATA_QOS)
+
+    def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
+        self.pub.publish(carrier_to_msg(self.stepper.step(self.step_time(step)), step))
+
+
+def main() -> None:
+    run_node(lambda a, s: CarrierNode(a.name, s), "skijump carrier-motion node")
+
+
+if __name__ == "__main__":
+    main()

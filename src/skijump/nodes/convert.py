@@ -1,0 +1,187 @@
+"""Conversions between the model records (``skijump.models.states``) and the ROS messages.
+
+Lossless both ways for every field a model reads (float64 to float64), so that a node fed the
+messages computes bit for bit what the in-process runner computes from the records. Rotation
+matrices are rebuilt from the Euler angles with the same function the models use.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Point, Quaternion, Vector3
+from skijump_interfaces.msg import (
+    AircraftState as AircraftStateMsg,
+)
+from skijump_interfaces.msg import (
+    DeckState,
+    Event as EventMsg,
+    GearLeg as GearLegMsg,
+    GearState as GearStateMsg,
+    LaunchCommand as LaunchCommandMsg,
+    LsoStatus as LsoStatusMsg,
+    PilotInput as PilotInputMsg,
+    Wind,
+)
+
+from skijump.models.frames import euler_to_matrix
+from skijump.models.states import (
+    GEAR_NAMES,
+    LAUNCH_ACTIONS,
+    PHASES,
+    AircraftState,
+    CarrierState,
+    Event,
+    GearLeg,
+    GearState,
+    LaunchCommand,
+    LsoStatus,
+    PilotInput,
+    WindSample,
+)
+from skijump.sim.lockstep import NS_PER_S
+
+SOURCES = ("automatic", "human")
+WIND_FIELDS = {"natural": "natural", "free_air": "free_air", "steady": "steady", "periodic": "periodic",
+               "random": "random_wake", "bow_gust": "bow_gust"}  # fmt: skip
+
+
+def stamp(t: float) -> Time:
+    ns = round(t * NS_PER_S)
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
+def _v(a) -> Vector3:  # noqa: ANN001
+    return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
+
+
+def _p(a) -> Point:  # noqa: ANN001
+    return Point(x=float(a[0]), y=float(a[1]), z=float(a[2]))
+
+
+def _a(v) -> np.ndarray:  # noqa: ANN001
+    return np.array([v.x, v.y, v.z])
+
+
+def _quat(R: np.ndarray) -> Quaternion:
+    """Unit quaternion of a rotation matrix (for display tools; models use the Euler angles)."""
+    w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
+    x = math.copysign(math.sqrt(max(0.0, 1.0 + R[0, 0] - R[1, 1] - R[2, 2])) / 2.0, R[2, 1] - R[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] + R[1, 1] - R[2, 2])) / 2.0, R[0, 2] - R[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] - R[1, 1] + R[2, 2])) / 2.0, R[1, 0] - R[0, 1])
+    return Quaternion(x=x, y=y, z=z, w=w)
+
+
+def _header(msg, t: float, frame: str) -> None:  # noqa: ANN001
+    msg.header.stamp = stamp(t)
+    msg.header.frame_id = frame
+
+
+# -- carrier ----------------------------------------------------------------------------------------
+def carrier_to_msg(c: CarrierState, step: int) -> DeckState:
+    m = DeckState(step=step, position=_p(c.position_I), velocity=_v(c.velocity_I), acceleration=_v(c.acceleration_I),
+                  orientation=_quat(c.R_IS), euler=_v(c.euler), euler_rate=_v(c.euler_rate),
+                  angular_velocity=_v(c.omega_S), angular_acceleration=_v(c.omega_dot_S))  # fmt: skip
+    _header(m, c.t, "world")
+    return m
+
+
+def carrier_from_msg(m: DeckState, t: float) -> CarrierState:
+    e = _a(m.euler)
+    return CarrierState(t=t, position_I=_a(m.position), velocity_I=_a(m.velocity), acceleration_I=_a(m.acceleration),
+                        euler=e, euler_rate=_a(m.euler_rate), omega_S=_a(m.angular_velocity),
+                        omega_dot_S=_a(m.angular_acceleration), R_IS=euler_to_matrix(e[0], e[1], e[2]))  # fmt: skip
+
+
+# -- wind -------------------------------------------------------------------------------------------
+def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierState) -> Wind:
+    m = Wind(step=step, point=_p(point_I), total=_v(w.total_I), total_carrier=_v(carrier.R_SI @ w.total_I))
+    for name, field in WIND_FIELDS.items():
+        setattr(m, field, _v(w.components_I.get(name, (0.0, 0.0, 0.0))))
+    rel = carrier.velocity_I - w.total_I  # deck motion through the air
+    m.wind_over_deck = float(np.linalg.norm(rel))
+    _header(m, w.t, "world")
+    return m
+
+
+def wind_from_msg(m: Wind, t: float) -> WindSample:
+    return WindSample(t=t, total_I=_a(m.total), components_I={n: _a(getattr(m, f)) for n, f in WIND_FIELDS.items()})
+
+
+# -- aircraft and gear --------------------------------------------------------------------------------
+def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> AircraftStateMsg:
+    m = AircraftStateMsg(step=step, event_count=event_count, phase=PHASES.index(a.phase), position_carrier=_p(a.position_S),
+                         velocity_carrier=_v(a.velocity_S), euler_carrier=_v(a.euler_S), position_inertial=_p(a.position_I),
+                         velocity_inertial=_v(a.velocity_I), euler_inertial=_v(a.euler_I), angular_velocity=_v(a.omega_B),
+                         airspeed=float(a.airspeed), alpha=float(a.alpha), beta=float(a.beta),
+                         flight_path=float(a.flight_path), load_factor=float(a.load_factor),
+                         height_above_deck=float(a.height_above_deck), height_above_sea=float(a.height_above_sea),
+                         ready=bool(a.ready))  # fmt: skip
+    _header(m, a.t, "carrier")
+    return m
+
+
+def aircraft_from_msg(m: AircraftStateMsg, t: float) -> AircraftState:
+    return AircraftState(t=t, phase=PHASES[m.phase], position_S=_a(m.position_carrier),
+                         velocity_S=_a(m.velocity_carrier), euler_S=_a(m.euler_carrier), position_I=_a(m.position_inertial),
+                         velocity_I=_a(m.velocity_inertial), euler_I=_a(m.euler_inertial), omega_B=_a(m.angular_velocity),
+                         airspeed=m.airspeed, alpha=m.alpha, beta=m.beta, flight_path=m.flight_path,
+                         load_factor=m.load_factor, height_above_deck=m.height_above_deck,
+                         height_above_sea=m.height_above_sea, ready=m.ready)  # fmt: skip
+
+
+def gear_to_msg(g: GearState, step: int) -> GearStateMsg:
+    legs = [GearLegMsg(name=n, stroke=float(L.stroke), stroke_rate=float(L.stroke_rate),
+                       tyre_deflection=float(L.tyre_deflection), normal_force=float(L.normal_force),
+                       friction_force=float(L.friction_force), strut_force=float(L.strut_force), contact=bool(L.contact))
+            for n, L in zip(GEAR_NAMES, g.legs, strict=True)]  # fmt: skip
+    m = GearStateMsg(step=step, legs=legs)
+    _header(m, g.t, "body")
+    return m
+
+
+def gear_from_msg(m: GearStateMsg, t: float) -> GearState:
+    legs = tuple(GearLeg(L.stroke, L.stroke_rate, L.tyre_deflection, L.normal_force, L.friction_force,
+                         L.strut_force, L.contact) for L in m.legs)  # fmt: skip
+    return GearState(t=t, legs=legs)  # type: ignore[arg-type]
+
+
+def event_to_msg(e: Event, step: int) -> EventMsg:
+    m = EventMsg(step=step, kind=e.kind, value=float(e.value), detail=e.detail)
+    _header(m, e.t, "carrier")
+    return m
+
+
+# -- pilot, LSO -------------------------------------------------------------------------------------
+def pilot_to_msg(p: PilotInput, step: int) -> PilotInputMsg:
+    m = PilotInputMsg(step=step, stick_pitch=float(p.stick_pitch), stick_roll=float(p.stick_roll),
+                      throttle=float(p.throttle), source=SOURCES.index(p.source))  # fmt: skip
+    _header(m, p.t, "body")
+    return m
+
+
+def pilot_from_msg(m: PilotInputMsg, t: float) -> PilotInput:
+    return PilotInput(t=t, stick_pitch=m.stick_pitch, stick_roll=m.stick_roll, throttle=m.throttle, source=SOURCES[m.source])
+
+
+def command_to_msg(c: LaunchCommand, step: int) -> LaunchCommandMsg:
+    m = LaunchCommandMsg(step=step, action=LAUNCH_ACTIONS.index(c.action), source=SOURCES.index(c.source), reason=c.reason)
+    _header(m, c.t, "carrier")
+    return m
+
+
+def command_from_msg(m: LaunchCommandMsg, t: float) -> LaunchCommand:
+    return LaunchCommand(t=t, action=LAUNCH_ACTIONS[m.action], source=SOURCES[m.source], reason=m.reason)
+
+
+LSO_FIELDS = ("predicted_exit_time", "predicted_deck_pitch", "predicted_deck_pitch_rate", "predicted_heave_rate",
+              "deck_pitch", "deck_roll", "wind_over_deck", "realized_exit_time", "realized_deck_pitch",
+              "realized_deck_pitch_rate", "realized_heave_rate")  # fmt: skip
+
+
+def lso_status_to_msg(s: LsoStatus, step: int) -> LsoStatusMsg:
+    m = LsoStatusMsg(step=step, go=bool(s.go), reason=s.reason, **{f: float(getattr(s, f)) for f in LSO_FIELDS})
+    _header(m, s.t, "carrier")
+    return m

@@ -1,0 +1,126 @@
+"""Recorder node: every topic of the run into a rosbag2 bag (``<out>/bag``), step by step.
+
+A lockstep participant like the others: it acknowledges step k only once it holds every message
+of step k (``/clock``, the tick, the deck state, wind, aircraft and gear states, the events the
+state announces, pilot input, launch command and LSO status), then writes them in a fixed order
+with their sim times as log times, so the bag is complete and the same run after run. The bag is
+closed at the normal end (metadata ``skijump.complete: "true"``), and on Ctrl-C, SIGTERM or a
+failed run (``"false"``, with the reason), holding every step completed until then.
+See :mod:`skijump.tools.bag` for the format.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from rclpy.serialization import serialize_message
+from rosgraph_msgs.msg import Clock
+from skijump_interfaces.msg import (
+    AircraftState,
+    DeckState,
+    Event,
+    GearState,
+    LaunchCommand,
+    LsoStatus,
+    PilotInput,
+    Tick,
+    Wind,
+)
+
+from skijump.errors import ConfigError
+from skijump.nodes import topics
+from skijump.nodes.participant import LockstepNode
+from skijump.nodes.runtime import run_node
+from skijump.params import Config
+from skijump.sim.lockstep import NS_PER_S, dt_to_ns
+from skijump.sim.scenario import scenario_text
+from skijump.tools.bag import BagWriter
+
+# name, topic, type, awaited at the final tick; in the order written for each step
+STREAMS = (
+    ("clock", topics.CLOCK, Clock, True),
+    ("deck", topics.DECK_STATE, DeckState, True),
+    ("wind", topics.WIND, Wind, False),
+    ("pilot", topics.PILOT_INPUT, PilotInput, False),
+    ("command", topics.LAUNCH_COMMAND, LaunchCommand, False),
+    ("lso", topics.LSO_STATUS, LsoStatus, False),
+    ("aircraft", topics.AIRCRAFT_STATE, AircraftState, True),
+    ("gear", topics.GEAR_STATE, GearState, True),
+)
+
+
+def stamp_ns(msg: Any) -> int:
+    return int(msg.header.stamp.sec) * NS_PER_S + int(msg.header.stamp.nanosec)
+
+
+class RecorderNode(LockstepNode):
+    def __init__(self, name: str, scenario: Config, out: Path | None, storage: str) -> None:
+        super().__init__(name, scenario)
+        if out is None:
+            raise ConfigError("--out", "the recorder needs an output directory")
+        self.bag = BagWriter(out / "bag", scenario_text(scenario), storage)
+        self.dt_ns = dt_to_ns(scenario.sim.dt_s)
+        self.events: dict[int, list[Event]] = {}
+        self.ticks: dict[int, Tick] = {}
+        for name_, topic, msg_type, on_final in STREAMS:
+            if name_ == "clock":
+                self._add_clock()
+            else:
+                self.add_input(name_, msg_type, topic, on_final=on_final)
+        self.create_subscription(Event, topics.EVENTS, self._on_event, topics.DATA_QOS)
+        self.gate.extra = self._events_held
+
+    def _add_clock(self) -> None:
+        self.gate.declare("clock", 0, True)
+
+        def on_clock(msg: Clock) -> None:
+            ns = int(msg.clock.sec) * NS_PER_S + int(msg.clock.nanosec)
+            self.gate.on_input("clock", ns // self.dt_ns, msg)
+            self._run_ready()
+
+        self.create_subscription(Clock, topics.CLOCK, on_clock, topics.CLOCK_QOS)
+
+    def _on_event(self, msg: Event) -> None:
+        self.events.setdefault(int(msg.step), []).append(msg)
+        self._run_ready()
+
+    def _on_tick(self, msg: Tick) -> None:
+        self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
+        super()._on_tick(msg)
+
+    def _events_held(self, step: int, final: bool) -> bool:
+        state = self.gate.held["aircraft"].get(step)
+        return state is not None and len(self.events.get(step, ())) >= state.event_count and step in self.ticks
+
+    def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
+        write = self.bag.write
+        write(topics.CLOCK, time_ns, serialize_message(inputs["clock"]))
+        write(topics.TICK, time_ns, serialize_message(self.ticks.pop(step)))
+        for name_, topic, _, _ in STREAMS[1:]:
+            msg = inputs[name_]
+            if msg is not None:
+                write(topic, stamp_ns(msg), serialize_message(msg))
+        for ev in self.events.pop(step, []):
+            write(topics.EVENTS, stamp_ns(ev), serialize_message(ev))
+        if final:
+            self.bag.close(True, "done")
+
+    def on_close(self, reason: str) -> None:
+        self.bag.close(reason == "done", reason)
+
+
+def _factory(args: argparse.Namespace, scenario: Config) -> RecorderNode:
+    spec = next((n for n in scenario.nodes if n.name == args.name), None)
+    if spec is None:
+        raise ConfigError("nodes", f"no node named {args.name!r} in the scenario")
+    return RecorderNode(args.name, scenario, args.out, spec.storage)
+
+
+def main() -> None:
+    run_node(_factory, "skijump recorder node")
+
+
+if __name__ == "__main__":
+    main()
