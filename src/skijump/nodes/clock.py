@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import time
 
-from builtin_interfaces.msg import Time
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -24,13 +23,10 @@ from skijump_interfaces.srv import Register, StepN
 from std_srvs.srv import Trigger
 
 from skijump.nodes import topics
+from skijump.nodes.convert import time_msg
 from skijump.nodes.runtime import run_node
 from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, ClockCore, dt_to_ns, step_count
-
-
-def _time_msg(ns: int) -> Time:
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
 
 
 class ClockNode(Node):
@@ -157,7 +153,7 @@ class ClockNode(Node):
             self.get_logger().info("all participants registered; starting")
         self._t_tick = now
         self.state = ClockStatus.STATE_RUNNING
-        stamp = _time_msg(self.core.time_ns(step))
+        stamp = time_msg(self.core.time_ns(step))
         self._clock_pub.publish(ClockMsg(clock=stamp))
         tick = self._tick
         tick.step, tick.time, tick.final = step, stamp, step == self.core.final_step

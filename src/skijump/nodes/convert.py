@@ -48,6 +48,10 @@ WIND_FIELDS = {"natural": "natural", "free_air": "free_air", "steady": "steady",
                "random": "random_wake", "bow_gust": "bow_gust"}  # fmt: skip
 
 
+def time_msg(ns: int) -> Time:
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
 def stamp(t: float) -> Time:
     ns = round(t * NS_PER_S)
     return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)

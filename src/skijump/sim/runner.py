@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from types import SimpleNamespace
 
@@ -19,6 +20,8 @@ import numpy as np
 
 from skijump.models import aircraft, airwake, carrier_motion, deck, lso, pilot
 from skijump.models.states import GEAR_NAMES, PHASES, Event, LsoStatus
+from skijump.sim.lockstep import dt_to_ns, step_count
+from skijump.sim.schedule import StepOutputs, schedule
 from skijump.sim.steppers import AircraftStepper, AirwakeStepper, CarrierStepper, LsoStepper, PilotStepper
 
 SECTIONS = {"carrier": carrier_motion.SPEC, "deck": deck.SPEC, "airwake": airwake.SPEC,
@@ -87,7 +90,8 @@ class RunResult:
         return e.t - r.t if (r and e) else math.nan
 
 
-def run(scenario, end_time: float | None = None, dt: float | None = None) -> RunResult:
+def run(scenario, end_time: float | None = None, dt: float | None = None,
+        observer: Callable[[int, StepOutputs], None] | None = None) -> RunResult:
     """Run ``scenario`` in-process (see module docstring)."""
     dt = float(dt if dt is not None else scenario.sim.dt_s)
     end = float(end_time if end_time is not None else scenario.sim.end_time_s)
@@ -97,8 +101,7 @@ def run(scenario, end_time: float | None = None, dt: float | None = None) -> Run
     pilot_s = PilotStepper(scenario)
     lso_s = LsoStepper(scenario)
     aircraft_s = AircraftStepper(scenario)
-    n_steps = int(math.ceil(end / dt - 1e-9))
-    ac, gear = aircraft_s.state, aircraft_s.gear
+    n_steps = step_count(end, dt_to_ns(dt))
     names = ["t", "phase", "carrier_pitch", "carrier_roll", "carrier_heave", "x_S", "x_I", "height",
              "height_above_deck", "speed_deck", "speed_I", "airspeed", "alpha", "pitch", "pitch_deck",
              "flight_path", "load_factor", "stick_pitch", "throttle", "wind_u_I", "wind_w_I"]
@@ -106,8 +109,6 @@ def run(scenario, end_time: float | None = None, dt: float | None = None) -> Run
         names += [f"stroke_{g}", f"tyre_{g}", f"normal_{g}", f"strut_{g}"]
     H = {k: np.full(n_steps + 1, np.nan) for k in names}
     events: list[Event] = []
-    status = None
-    carrier = pil = wind = None
 
     def record(k: int, ac, gear, carrier, pil, wind) -> None:
         H["t"][k] = ac.t
@@ -140,24 +141,22 @@ def run(scenario, end_time: float | None = None, dt: float | None = None) -> Run
             H[f"normal_{g}"][k] = leg.normal_force
             H[f"strut_{g}"][k] = leg.strut_force
 
-    last = n_steps
-    for k in range(n_steps):
-        t = k * dt
-        carrier = carrier_s.step(t)
-        wind = airwake_s.step(t, ac, carrier)
-        pil = pilot_s.step(t, ac)
-        command, status = lso_s.step(t, carrier, ac)
-        record(k, ac, gear, carrier, pil, wind)
-        ac, gear, ev = aircraft_s.step(t, dt, carrier, wind, pil, command)
-        events.extend(ev)
-        if aircraft_s.ended:
-            last = k + 1
-            break
-    t_end = last * dt
-    # carrier at the last sample (the aircraft state there is already known)
-    record(last, ac, gear, carrier_s.step(t_end), pil, wind)
-    events.extend(aircraft_s.finish())
-    events.append(Event(t=t_end, kind="end", detail="sea" if aircraft_s.ended else "end time"))
+    def observe(k: int, out: StepOutputs) -> None:
+        if out.wind is not None:  # a computing step: the aircraft state of step k and its inputs
+            record(k, out.aircraft, out.gear, out.carrier, out.pilot, out.wind)
+        else:  # the final step: the state reached, with the last inputs
+            record(k, out.aircraft, out.gear, out.carrier, pil_last[0], wind_last[0])
+        pil_last[0], wind_last[0] = out.pilot or pil_last[0], out.wind or wind_last[0]
+        events.extend(out.events)
+        statuses[0] = out.lso_status or statuses[0]
+        if observer is not None:
+            observer(k, out)
+
+    pil_last: list = [None]
+    wind_last: list = [None]
+    statuses: list = [None]
+    last = schedule(dt, n_steps, observe, (carrier_s, airwake_s, pilot_s, lso_s, aircraft_s))
+    status = statuses[0]
     events.sort(key=lambda e: e.t)
     hist = {k: v[: last + 1] for k, v in H.items()}
     return RunResult(hist, events, status, time.perf_counter() - wall0, dt)

@@ -153,6 +153,10 @@ class AircraftStepper:
         """Extremes still open at the end of the run (lowest point, maximum AoA)."""
         return [Event(t=float(et), kind=k, value=float(v), detail=d) for et, k, v, d in self.sim.pending_extremes()]
 
+    def end_events(self, t_end: float) -> list[Event]:
+        """The events that close a run ending at ``t_end``: open extremes, then ``end``."""
+        return [*self.finish(), Event(t=t_end, kind="end", detail="sea" if self.ended else "end time")]
+
     @property
     def ended(self) -> bool:
         return self.sim.ended
