@@ -26,3 +26,17 @@ pilot:
   pull_delay_s: 0.0       # B-/C-: pull at the ramp exit; 1.0 for B+/C+
 lso:
   policy: safest          # bow_up (state B) / bow_down (state C) for Table 1
+
+sim:
+  dt_s: 0.01              # macro step (exchange period); the aircraft sub-steps at 1 ms inside it
+  end_time_s: 22.0        # the LSO's safest window releases at ~6.8 s; exit ~8 s later; >= 7 s of flight
+clock:
+  mode: asap
+  timeout_s: 10.0
+nodes:
+  - {name: carrier, kind: carrier}
+  - {name: airwake, kind: airwake}
+  - {name: aircraft, kind: aircraft}
+  - {name: pilot, kind: pilot}
+  - {name: lso, kind: lso}
+  - {name: recorder, kind: recorder}

@@ -66,7 +66,9 @@ def test_launcher_names_a_killed_node(tmp_path: Path, domain_id: int) -> None:
 def test_clock_times_out_on_a_silent_participant_and_names_it(tmp_path: Path, domain_id: int) -> None:
     """Without the launcher (as on another host), the clock alone detects the dead participant."""
     doc = probe_scenario(2, end_time_s=600.0, dt_s=0.01)
-    doc["clock"]["timeout_s"] = 2.0
+    # 5 s: above Fast DDS's default 3 s reliable heartbeat period, so that a sample lost when the
+    # killed process's transport went away and repaired at the next heartbeat still makes it
+    doc["clock"]["timeout_s"] = 5.0
     scenario = write_scenario(tmp_path / "s.yaml", doc)
     out = tmp_path / "out"
     clock = node("skijump.nodes.clock", scenario, "clock", domain_id)
@@ -81,8 +83,8 @@ def test_clock_times_out_on_a_silent_participant_and_names_it(tmp_path: Path, do
         text, _ = clock.communicate(timeout=30)
         elapsed = time.monotonic() - t_kill
         assert clock.returncode == 1
-        assert re.search(r"participant\(s\) probe_2 did not acknowledge step \d+ .* within 2 s", text), text
-        assert 2.0 <= elapsed < 2.0 + 1.0, elapsed  # timeout + the watchdog period and exit
+        assert re.search(r"participant\(s\) probe_2 did not acknowledge step \d+ .* within 5 s", text), text
+        assert 5.0 <= elapsed < 5.0 + 1.5, elapsed  # timeout + the 0.05 s watchdog period + exit
         # the surviving participant hears the failure and exits with an error too
         assert probes[0].wait(timeout=10) == 1
     finally:
