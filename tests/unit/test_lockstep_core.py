@@ -85,3 +85,15 @@ def test_gate_waits_for_tick_and_inputs_and_refuses_gaps_and_duplicates() -> Non
     with pytest.raises(LockstepError, match="arrived twice"):
         gate.on_input("deck", 5, "x")
         gate.on_input("deck", 5, "y")
+
+
+def test_a_participant_can_end_the_run_at_the_next_tick() -> None:
+    core = ClockCore(("a",), 10, 100)
+    core.register("a")
+    for k in range(5):
+        core.next_tick()
+        core.ack("a", k)
+    core.end_after_current()
+    assert core.next_tick() == 5 and core.final_step == 5
+    core.ack("a", 5)
+    assert core.finished

@@ -25,6 +25,7 @@ from skijump.nodes.convert import (
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import run_node
 from skijump.params import Config
+from skijump.sim.lockstep import dt_to_ns, step_count
 from skijump.sim.steppers import AircraftStepper
 
 
@@ -32,6 +33,7 @@ class AircraftNode(LockstepNode):
     def __init__(self, name: str, scenario: Config) -> None:
         super().__init__(name, scenario)
         self.stepper = AircraftStepper(scenario)
+        self.final_step = step_count(scenario.sim.end_time_s, dt_to_ns(scenario.sim.dt_s))
         self.add_input("deck", DeckState, topics.DECK_STATE)
         self.add_input("wind", Wind, topics.WIND)
         self.add_input("pilot", PilotInput, topics.PILOT_INPUT)
@@ -58,6 +60,10 @@ class AircraftNode(LockstepNode):
             t, self.scenario.sim.dt_s, carrier_from_msg(inputs["deck"], t), wind_from_msg(inputs["wind"], t),
             pilot_from_msg(inputs["pilot"], t), command_from_msg(inputs["command"], t),
         )  # fmt: skip
+        if self.stepper.ended:  # a wheel reached the sea: the next step is the last (as in the schedule)
+            self.end_requested = True
+        if self.stepper.ended or step + 1 == self.final_step:
+            events = [*events, *self.stepper.end_events(self.step_time(step + 1))]
         self._publish(step + 1, events)
 
 

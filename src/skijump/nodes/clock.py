@@ -115,6 +115,8 @@ class ClockNode(Node):
     def _on_ack(self, msg: StepAck) -> None:
         if msg.participant not in self.core.registered or self.done:
             return
+        if msg.end_run and int(msg.step) == self.core.step:
+            self.core.end_after_current()
         if self.core.ack(msg.participant, int(msg.step)):
             self._advance()
 

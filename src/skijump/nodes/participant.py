@@ -35,6 +35,7 @@ class LockstepNode(Node):
         self.participant = name
         self.done = False
         self.exit_code = 0
+        self.end_requested = False  # set in on_step to make the next tick the final one
         self.gate = StepGate()
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
@@ -101,7 +102,7 @@ class LockstepNode(Node):
         while self.gate.ready():
             (step, time_ns, final), inputs = self.gate.take()
             self.on_step(step, time_ns, inputs, final)
-            self._ack.publish(StepAck(participant=self.participant, step=step))
+            self._ack.publish(StepAck(participant=self.participant, step=step, end_run=self.end_requested))
             if final:
                 # the process exits next: make sure the clock has the last acknowledgement first
                 self._ack.wait_for_all_acked(Duration(seconds=self.scenario.clock.timeout_s))

@@ -36,7 +36,7 @@ from skijump.nodes.runtime import run_node
 from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, dt_to_ns
 from skijump.sim.scenario import scenario_text
-from skijump.tools.bag import BagWriter
+from skijump.tools.bag import RECORDED_TOPICS, BagWriter, typestore
 
 # name, topic, type, awaited at the final tick; in the order written for each step
 STREAMS = (
@@ -62,29 +62,31 @@ class RecorderNode(LockstepNode):
             raise ConfigError("--out", "the recorder needs an output directory")
         self.bag = BagWriter(out / "bag", scenario_text(scenario), storage)
         self.dt_ns = dt_to_ns(scenario.sim.dt_s)
-        self.events: dict[int, list[Event]] = {}
+        self.store = typestore()
+        self.events: dict[int, list[Any]] = {}
         self.ticks: dict[int, Tick] = {}
         for name_, topic, msg_type, on_final in STREAMS:
-            if name_ == "clock":
-                self._add_clock()
-            else:
-                self.add_input(name_, msg_type, topic, on_final=on_final)
-        self.create_subscription(Event, topics.EVENTS, self._on_event, topics.DATA_QOS)
+            self.gate.declare(name_, 0, on_final)
+            self._subscribe_raw(name_, topic, msg_type)
+        self._subscribe_raw("events", topics.EVENTS, Event)
         self.gate.extra = self._events_held
 
-    def _add_clock(self) -> None:
-        self.gate.declare("clock", 0, True)
+    def _subscribe_raw(self, name: str, topic: str, msg_type: Any) -> None:
+        """Take the serialized message (no rclpy decoding) and decode it once with rosbags."""
+        msgtype = RECORDED_TOPICS[topic]
+        qos = topics.CLOCK_QOS if topic == topics.CLOCK else topics.DATA_QOS
 
-        def on_clock(msg: Clock) -> None:
-            ns = int(msg.clock.sec) * NS_PER_S + int(msg.clock.nanosec)
-            self.gate.on_input("clock", ns // self.dt_ns, msg)
+        def on_raw(data: bytes) -> None:
+            msg = self.store.deserialize_cdr(data, msgtype)
+            if name == "events":
+                self.events.setdefault(int(msg.step), []).append(msg)
+            elif name == "clock":
+                self.gate.on_input(name, (msg.clock.sec * NS_PER_S + msg.clock.nanosec) // self.dt_ns, msg)
+            else:
+                self.gate.on_input(name, int(msg.step), msg)
             self._run_ready()
 
-        self.create_subscription(Clock, topics.CLOCK, on_clock, topics.CLOCK_QOS)
-
-    def _on_event(self, msg: Event) -> None:
-        self.events.setdefault(int(msg.step), []).append(msg)
-        self._run_ready()
+        self.create_subscription(msg_type, topic, on_raw, qos, raw=True)
 
     def _on_tick(self, msg: Tick) -> None:
         self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
@@ -95,15 +97,15 @@ class RecorderNode(LockstepNode):
         return state is not None and len(self.events.get(step, ())) >= state.event_count and step in self.ticks
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
-        write = self.bag.write
-        write(topics.CLOCK, time_ns, serialize_message(inputs["clock"]))
-        write(topics.TICK, time_ns, serialize_message(self.ticks.pop(step)))
+        write = self.bag.write_message
+        write(topics.CLOCK, time_ns, inputs["clock"])
+        self.bag.write(topics.TICK, time_ns, serialize_message(self.ticks.pop(step)))
         for name_, topic, _, _ in STREAMS[1:]:
             msg = inputs[name_]
             if msg is not None:
-                write(topic, stamp_ns(msg), serialize_message(msg))
+                write(topic, stamp_ns(msg), msg)
         for ev in self.events.pop(step, []):
-            write(topics.EVENTS, stamp_ns(ev), serialize_message(ev))
+            write(topics.EVENTS, stamp_ns(ev), ev)
         if final:
             self.bag.close(True, "done")
 

@@ -116,6 +116,10 @@ class ClockCore:
             return self.budget is not None and self.budget > 0
         return True
 
+    def end_after_current(self) -> None:
+        """Make the next tick the final one (a participant asked to end the run early)."""
+        self.final_step = min(self.final_step, self.step + 1)
+
     def pause(self) -> None:
         self.paused = True
         self.budget = None

@@ -82,7 +82,16 @@ class BagWriter:
         self._closed = False
 
     def write(self, topic: str, time_ns: int, cdr: bytes) -> None:
-        self._writer.write(self._conns[topic], time_ns, cdr)
+        """Write CDR bytes from any serializer: they are decoded and encoded again with rosbags,
+        whose encoder zeroes the alignment padding that Fast CDR leaves uninitialized, so equal
+        messages give equal bytes (deterministic bags)."""
+        msgtype = self._conns[topic].msgtype
+        self.write_message(topic, time_ns, typestore().deserialize_cdr(cdr, msgtype))
+
+    def write_message(self, topic: str, time_ns: int, msg: Any) -> None:
+        """Write a rosbags message object."""
+        conn = self._conns[topic]
+        self._writer.write(conn, time_ns, typestore().serialize_cdr(msg, conn.msgtype))
         self.counts[topic] += 1
 
     def close(self, complete: bool, reason: str) -> None:
