@@ -36,6 +36,7 @@ class LockstepNode(Node):
         self.done = False
         self.exit_code = 0
         self.end_requested = False  # set in on_step to make the next tick the final one
+        self.compute_s = 0.0  # wall time spent in on_step (the model's share of the run)
         self.gate = StepGate()
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
@@ -87,10 +88,12 @@ class LockstepNode(Node):
             raise LockstepError(f"{self.participant}: the clock refused registration: {reply.message if reply else '?'}")
         self._registered = True
         self._last_heard = time.monotonic()
-        self.get_logger().debug(f"registered ({reply.message})")
+        self.get_logger().info("registered with the lockstep clock")
 
     def close(self, reason: str) -> None:
         self.on_close(reason)
+        steps = self.gate.last_step + 1
+        self.get_logger().info(f"compute {self.compute_s:.3f} s in {steps} steps ({reason})")
 
     def _on_tick(self, msg: Tick) -> None:
         self._last_heard = time.monotonic()
@@ -101,7 +104,9 @@ class LockstepNode(Node):
     def _run_ready(self) -> None:
         while self.gate.ready():
             (step, time_ns, final), inputs = self.gate.take()
+            t0 = time.perf_counter()
             self.on_step(step, time_ns, inputs, final)
+            self.compute_s += time.perf_counter() - t0
             self._ack.publish(StepAck(participant=self.participant, step=step, end_run=self.end_requested))
             if final:
                 # the process exits next: make sure the clock has the last acknowledgement first

@@ -1,0 +1,67 @@
+"""``./skijump bench run [SCENARIO]``: the default scenario distributed and in-process.
+
+Prints, from one run of each on this machine: the real-time factors, the share of the distributed
+wall time spent in the models (each node's time inside its step computation, summed over the
+nodes on the critical path being an upper bound) versus messaging and waiting, and the messages
+recorded per second. The last line is ``distributed_rtf=<factor>``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import tempfile
+import time
+from pathlib import Path
+
+from skijump.sim.scenario import load_scenario
+from skijump.tools.bag import open_bag
+from skijump.tools.inprocess import run_in_process
+from skijump.tools.launcher import Launcher
+
+
+class _Tee:
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+
+    def write(self, text: str) -> None:
+        self.lines.append(text)
+
+    def flush(self) -> None:
+        pass
+
+
+def main(args: argparse.Namespace, domain: int) -> int:
+    path = args.scenario.resolve()
+    scenario = load_scenario(path)
+    print(f"bench run: {scenario.name}, {scenario.sim.end_time_s:g} s simulated, dt {scenario.sim.dt_s:g} s")
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        result = run_in_process(scenario, Path(tmp) / "inproc")
+        inproc_wall = time.perf_counter() - t0
+        sim_s = float(result.t[-1])
+        print(f"in_process_wall_s={inproc_wall:.2f}  in_process_rtf={sim_s / inproc_wall:.2f}")
+
+        tee = _Tee()
+        Launcher(path, scenario, Path(tmp) / "dist", domain, stream=tee).run()  # type: ignore[arg-type]
+        text = "".join(tee.lines)
+        m = re.search(r"run complete: (\d+) steps, sim ([0-9.]+) s, wall ([0-9.]+) s", text)
+        if m is None:
+            raise RuntimeError("the clock did not report the run:\n" + text[-2000:])
+        dist_wall = float(m.group(3))
+        compute = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute ([0-9.]+) s", text)}
+        bag = open_bag(Path(tmp) / "dist" / "bag")
+        n_msgs = sum(bag.counts.values())
+    print(f"distributed_wall_s={dist_wall:.2f} (tick 0 to the last acknowledgement)")
+    for name, c in sorted(compute.items()):
+        print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time)")
+    physics = sum(c for n, c in compute.items() if n != "recorder")
+    critical = compute.get("aircraft", 0.0) + compute.get("carrier", 0.0) + max(
+        compute.get("airwake", 0.0), compute.get("pilot", 0.0), compute.get("lso", 0.0)
+    )
+    print(f"physics_share_of_wall={critical / dist_wall:.2f} (critical path: carrier + slowest of airwake/pilot/lso + aircraft)")
+    print(f"messaging_and_waiting_share_of_wall={1 - critical / dist_wall:.2f}  (all models' compute: {physics:.2f} s)")
+    print(f"recorder_compute_s={compute.get('recorder', 0.0):.2f}  messages_recorded={n_msgs}  "
+          f"messages_per_s={n_msgs / dist_wall:.0f}")  # fmt: skip
+    print(f"distributed_rtf={sim_s / dist_wall:.2f}")
+    return 0

@@ -1,0 +1,51 @@
+"""The paper's scenario distributed over six node processes equals the in-process run."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+from rosrun import skijump, write_scenario
+
+from skijump.sim.lockstep import dt_to_ns, step_count
+from skijump.sim.scenario import validate_scenario
+from skijump.tools.bag import open_bag
+from skijump.tools.inprocess import run_in_process
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def short_paper(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The default scenario cut at 16 s: release (~6.8 s), deck run, ramp and exit (~15 s) included."""
+    doc = yaml.safe_load((ROOT / "scenarios" / "paper_sea_state_4.yaml").read_text())
+    doc["sim"]["end_time_s"] = 16.0
+    return write_scenario(tmp_path_factory.mktemp("paper") / "paper16.yaml", doc)
+
+
+def test_distributed_run_equals_in_process_run(short_paper: Path, tmp_path: Path, domain_id: int) -> None:
+    res = skijump(["run", str(short_paper), "--out", str(tmp_path / "dist"), "--domain-id", str(domain_id)], domain_id, timeout=300)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr
+    for name in ("carrier", "airwake", "aircraft", "pilot", "lso", "recorder"):
+        assert f"[{name}] [INFO] registered with the lockstep clock" in res.stdout  # its own process
+    scenario = validate_scenario(yaml.safe_load(short_paper.read_text()))
+    result = run_in_process(scenario, tmp_path / "inproc")
+
+    dist, inproc = open_bag(tmp_path / "dist" / "bag"), open_bag(tmp_path / "inproc")
+    assert dist.complete and inproc.complete
+    a = [(m.topic, m.time_ns, m.data) for m in dist.messages()]
+    b = [(m.topic, m.time_ns, m.data) for m in inproc.messages()]
+    # identical: same messages, same order, same bytes (both drive the same steppers in the same
+    # schedule with lossless float64 messages, so not even rounding may differ)
+    assert len(a) == len(b)
+    assert a == b
+
+    n = step_count(16.0, dt_to_ns(scenario.sim.dt_s))
+    for topic in ("/clock", "/lockstep/tick", "/carrier/deck_state", "/aircraft/state", "/aircraft/gear"):
+        assert dist.counts[topic] == n + 1, topic
+    for topic in ("/airwake/wind", "/pilot/input", "/lso/launch_command", "/lso/status"):
+        assert dist.counts[topic] == n, topic
+    kinds = [dist.decode(m).kind for m in dist.messages(["/aircraft/events"])]
+    assert kinds == [e.kind for e in result.events]
+    assert {"release", "ramp_entry", "ramp_exit", "end"} <= set(kinds)
