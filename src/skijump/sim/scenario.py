@@ -67,6 +67,8 @@ NODE = Section(
         "kind": Choice(tuple(sorted(NODE_KINDS)), doc="what the node runs"),
         "work_ms": Number("ms", 0.0, 1000.0, default=0.0, doc="probe only: busy time per step (benchmarks)"),
         "storage": Choice(("mcap", "sqlite3"), default="mcap", doc="recorder only: bag storage format"),
+        "source": Choice(("automatic", "human"), default="automatic",
+                         doc="pilot and lso only: the model decides, or a person at a console (./skijump console)"),
     },
 )
 
@@ -133,6 +135,15 @@ def validate_scenario(doc: Any, source: str = "scenario") -> Config:
         raise ConfigError("nodes", f"node name(s) {', '.join(dupes)} used more than once; names must be unique")
     if "clock" in names:
         raise ConfigError("nodes", "'clock' is reserved for the lockstep clock node")
+    humans = [n.name for n in cfg.nodes if n.source == "human"]
+    wrong = [n.name for n in cfg.nodes if n.source == "human" and n.kind not in ("pilot", "lso")]
+    if wrong:
+        raise ConfigError("nodes", f"source: human is only for pilot and lso nodes, not {', '.join(wrong)}")
+    if humans and cfg.clock.mode != "paced":
+        raise ConfigError(
+            "clock.mode", f"{cfg.clock.mode!r} with a human at a console ({', '.join(humans)}); "
+            "a person needs the clock paced: mode: paced, rate 1.0 (or a fraction, e.g. 0.5)"
+        )  # fmt: skip
     if cfg.sim.end_time_s < cfg.sim.dt_s:
         raise ConfigError("sim.end_time_s", f"{cfg.sim.end_time_s} is shorter than one step (sim.dt_s = {cfg.sim.dt_s})")
     return cfg
