@@ -1,0 +1,377 @@
+"""``./skijump analyze BAG... --out DIR``: the paper's figures and a summary table from run bags.
+
+``analyze(bags, out)`` reads each bag (:func:`skijump.tools.bag.open_bag`), rebuilds the run's time
+histories from the recorded topics and its events from ``/aircraft/events``, and writes
+
+- ``out/figures/<run>/fig05_carrier_pitch.png`` ... ``fig13_tyre_compressions.png`` (Figs. 5-13 of
+  Wang, Wang & Qu 2013, :mod:`skijump.tools.figures`), and with several bags
+  ``out/figures/compare/fig14_trajectories.png`` ... ``fig18_flight_path.png`` (Figs. 14-18);
+- ``out/summary.csv`` (full precision) and ``out/summary.md`` (rounded), one row per run.
+
+One implementation of the summary: :func:`histories_from_bag` builds from a bag the same history
+arrays (same keys, same values) as :class:`skijump.sim.runner.RunResult`, and both
+:func:`analyze` and :func:`summary_from_result` (for an in-process run) call :func:`summarize`.
+
+Summary columns (:data:`COLUMNS`; times in s, angles in deg, lengths in m, forces in kN):
+
+- ``run``: the label (default: the scenario name).
+- ``release_time_s``: sim time of the holdback release (the ``release`` event).
+- ``ramp_entry_time_s``, ``ramp_exit_time_s``: the ``ramp_entry`` / ``ramp_exit`` events, seconds
+  after the release (ramp exit = both main axles past the lip).
+- ``exit_*``: values at the ``ramp_exit`` event time t_x, linearly interpolated between the macro
+  steps that bracket it: ``exit_speed_deck_mps`` |ds_BS/dt| relative to the deck;
+  ``exit_airspeed_mps`` relative to the local air (wind included); ``exit_pitch_deg`` the aircraft's
+  pitch attitude and ``exit_flight_path_deg`` its inertial flight-path angle (climb +), both relative
+  to the Earth's horizon (frame I); ``exit_deck_pitch_deg`` / ``exit_deck_pitch_rate_dps`` the
+  carrier's pitch (bow up +) and its rate, from ``/carrier/deck_state``.
+- ``max_aoa_deg``: largest angle of attack from t_x on (the value interpolated at t_x and every
+  sample after it; the paper's stall concern is the AoA overshoot after the exit). NaN without an exit.
+- ``min_height_sea_m``: lowest c.m. height above the mean sea surface from t_x on (likewise).
+- ``sink_below_lip_m`` = h_lip(t_x) - ``min_height_sea_m``, where h_lip(t_x) is the height of the ramp
+  lip (deck surface at x_S = lip_x, on the centreline y_S = 0) above the mean sea surface at t_x,
+  from the recorded carrier heave, pitch and roll: h_lip = heave - (R_IS[2, 0] lip_x + R_IS[2, 2] lip_z).
+  It compares the aircraft's *c.m.* with the lip: >= 0 means the c.m. sank to or below the height
+  the lip had at the exit (the wheels are then ~2 m lower still); negative, the margin it kept.
+- ``max_stroke_nose_m``, ``max_stroke_main_m``: largest strut stroke over the whole run (main: the
+  larger of the two mains), holdback included.
+- ``max_load_nose_kN``, ``max_load_main_kN``: largest *tyre normal force* N_i (deck reaction along
+  the contact normal) over the whole run. The strut forces are in ``max_strut_*_kN``.
+
+Extra columns follow (:data:`EXTRA_COLUMNS`): exit AoA and heights, the times of the extremes,
+the c.m. sink after the exit, the end of the run and whether the bag is complete.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import re
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from skijump.errors import BagError, ConfigError
+from skijump.models.frames import euler_to_matrix
+from skijump.models.states import GEAR_NAMES, Event
+from skijump.tools.bag import Bag, open_bag
+
+NS_PER_S = 1_000_000_000
+
+COLUMNS = (
+    "run", "release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "exit_speed_deck_mps",
+    "exit_airspeed_mps", "exit_pitch_deg", "exit_flight_path_deg", "exit_deck_pitch_deg",
+    "exit_deck_pitch_rate_dps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m",
+    "max_stroke_nose_m", "max_stroke_main_m", "max_load_nose_kN", "max_load_main_kN",
+)  # fmt: skip
+EXTRA_COLUMNS = (
+    "exit_aoa_deg", "exit_height_sea_m", "lip_height_sea_m", "sink_after_exit_m", "max_aoa_time_s",
+    "min_height_time_s", "max_strut_nose_kN", "max_strut_main_kN", "end_time_s", "end_reason", "complete",
+)  # fmt: skip
+ALL_COLUMNS = COLUMNS + EXTRA_COLUMNS
+
+# topics the analysis reads (names as in skijump.nodes.topics, which needs rclpy: not imported here)
+DECK, AIRCRAFT, GEAR, WIND, PILOT, EVENTS = ("/carrier/deck_state", "/aircraft/state", "/aircraft/gear",
+                                             "/airwake/wind", "/pilot/input", "/aircraft/events")  # fmt: skip
+ANALYSIS_TOPICS = (DECK, WIND, PILOT, AIRCRAFT, GEAR, EVENTS)
+
+
+# -- histories -----------------------------------------------------------------------------------------
+def _ns(msg: Any) -> int:
+    return int(msg.header.stamp.sec) * NS_PER_S + int(msg.header.stamp.nanosec)
+
+
+def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
+    """The run's time histories (the keys and values of ``RunResult.histories``, plus
+    ``carrier_pitch_rate`` in rad/s) and its events, from a bag. Raises BagError if the bag holds no
+    aircraft state or a step is missing."""
+    deck: dict[int, Any] = {}
+    ac: dict[int, Any] = {}
+    gear: dict[int, Any] = {}
+    wind: dict[int, Any] = {}
+    pil: dict[int, Any] = {}
+    events: list[Event] = []
+    by_topic = {DECK: deck, AIRCRAFT: ac, GEAR: gear, WIND: wind, PILOT: pil}
+    for m in bag.messages(ANALYSIS_TOPICS):
+        msg = bag.decode(m)
+        if m.topic == EVENTS:
+            events.append(Event(t=_ns(msg) / NS_PER_S, kind=msg.kind, value=float(msg.value), detail=msg.detail))
+        else:
+            by_topic[m.topic][int(msg.step)] = msg
+    if not ac:
+        raise BagError(f"bag {bag.path} holds no /aircraft/state messages: nothing to analyse")
+    n = max(ac)
+    for name, held in (("/aircraft/state", ac), ("/aircraft/gear", gear), ("/carrier/deck_state", deck)):
+        missing = sorted(set(range(n + 1)) - set(held))
+        if missing:
+            raise BagError(f"bag {bag.path}: {name} misses step(s) {missing[:5]}{' ...' if len(missing) > 5 else ''} of 0..{n}")
+    H = {k: np.full(n + 1, np.nan) for k in _history_names()}
+    last_w = last_p = None
+    for k in range(n + 1):
+        a, c, g = ac[k], deck[k], gear[k]
+        w, p = wind.get(k, last_w), pil.get(k, last_p)  # the final step holds the last inputs, as the runner does
+        last_w, last_p = w, p
+        H["t"][k] = _ns(a) / NS_PER_S
+        H["phase"][k] = a.phase
+        H["carrier_pitch"][k] = c.euler.y
+        H["carrier_roll"][k] = c.euler.x
+        H["carrier_heave"][k] = -c.position.z
+        H["carrier_pitch_rate"][k] = c.euler_rate.y
+        H["x_S"][k] = a.position_carrier.x
+        H["x_I"][k] = a.position_inertial.x
+        H["height"][k] = a.height_above_sea
+        H["height_above_deck"][k] = a.height_above_deck
+        H["speed_deck"][k] = float(np.linalg.norm(_vec(a.velocity_carrier)))
+        H["speed_I"][k] = float(np.linalg.norm(_vec(a.velocity_inertial)))
+        H["airspeed"][k] = a.airspeed
+        H["alpha"][k] = a.alpha
+        H["pitch"][k] = a.euler_inertial.y
+        H["pitch_deck"][k] = a.euler_carrier.y
+        H["flight_path"][k] = a.flight_path
+        H["load_factor"][k] = a.load_factor
+        if p is not None:
+            H["stick_pitch"][k] = p.stick_pitch
+            H["throttle"][k] = p.throttle
+        if w is not None:
+            H["wind_u_I"][k] = w.total.x
+            H["wind_w_I"][k] = w.total.z
+        for name, leg in zip(GEAR_NAMES, g.legs, strict=True):
+            H[f"stroke_{name}"][k] = leg.stroke
+            H[f"tyre_{name}"][k] = leg.tyre_deflection
+            H[f"normal_{name}"][k] = leg.normal_force
+            H[f"strut_{name}"][k] = leg.strut_force
+    events.sort(key=lambda e: e.t)
+    return H, events
+
+
+def _vec(v: Any) -> np.ndarray:
+    return np.array([v.x, v.y, v.z])
+
+
+def _history_names() -> list[str]:
+    names = ["t", "phase", "carrier_pitch", "carrier_roll", "carrier_heave", "carrier_pitch_rate", "x_S", "x_I",
+             "height", "height_above_deck", "speed_deck", "speed_I", "airspeed", "alpha", "pitch", "pitch_deck",
+             "flight_path", "load_factor", "stick_pitch", "throttle", "wind_u_I", "wind_w_I"]  # fmt: skip
+    for g in GEAR_NAMES:
+        names += [f"stroke_{g}", f"tyre_{g}", f"normal_{g}", f"strut_{g}"]
+    return names
+
+
+def histories_from_result(result: Any, scenario: Any) -> dict[str, np.ndarray]:
+    """``result.histories`` plus ``carrier_pitch_rate`` (rad/s), which the runner does not keep: the
+    carrier motion is a pure function of time, evaluated here at the run's t_k = k dt exactly as the
+    schedule (and so the bag's ``/carrier/deck_state``) evaluated it."""
+    from skijump.sim.steppers import CarrierStepper
+
+    H = dict(result.histories)
+    if "carrier_pitch_rate" not in H:
+        carrier, dt = CarrierStepper(scenario), float(result.dt)
+        H["carrier_pitch_rate"] = np.array([carrier.step(k * dt).euler_rate[1] for k in range(len(H["t"]))])
+    return H
+
+
+# -- the summary (one implementation) --------------------------------------------------------------------
+def _ns_time(t: Any) -> Any:
+    """Times at the bag's nanosecond resolution (header stamps), so a bag and a RunResult agree."""
+    return np.round(np.asarray(t, dtype=float) * NS_PER_S) / NS_PER_S
+
+
+def lip_height(H: dict[str, np.ndarray], deck: Any) -> np.ndarray:
+    """Height of the ramp lip (x_S = lip_x, y_S = 0, z_S = lip_z) above the mean sea surface at each
+    sample, m, from the carrier heave, pitch and roll (yaw does not change a height)."""
+    R = euler_to_matrix(H["carrier_roll"], H["carrier_pitch"], np.zeros_like(H["carrier_pitch"]))
+    return H["carrier_heave"] - (R[2][0] * deck.lip_x + R[2][2] * deck.lip_z)
+
+
+def summarize(H: dict[str, np.ndarray], events: Sequence[Event], scenario: Any, run: str,
+              complete: bool = True) -> dict[str, Any]:
+    """The summary row (:data:`ALL_COLUMNS`) of one run from its histories and events."""
+    from skijump.sim.steppers import build_deck
+
+    t = _ns_time(H["t"])
+    first: dict[str, Event] = {}
+    for e in sorted(events, key=lambda e: e.t):
+        first.setdefault(e.kind, e)
+
+    def ev_t(kind: str) -> float:
+        e = first.get(kind)
+        return float(_ns_time(e.t)) if e is not None else math.nan
+
+    t_rel, t_ent, t_exit, t_end = ev_t("release"), ev_t("ramp_entry"), ev_t("ramp_exit"), ev_t("end")
+
+    def at(y: np.ndarray, te: float) -> float:
+        return float(np.interp(te, t, y)) if math.isfinite(te) else math.nan
+
+    h_lip = at(lip_height(H, build_deck(scenario)), t_exit)
+    max_aoa, t_aoa = _extreme(t, H["alpha"], t_exit, np.nanargmax)
+    min_h, t_h = _extreme(t, H["height"], t_exit, np.nanargmin)
+    max_aoa = math.degrees(max_aoa)
+    mains = [g for g in GEAR_NAMES if g != "nose"]
+    exit_h = at(H["height"], t_exit)
+    end = first.get("end")
+    row: dict[str, Any] = {
+        "run": run,
+        "release_time_s": t_rel,
+        "ramp_entry_time_s": t_ent - t_rel,
+        "ramp_exit_time_s": t_exit - t_rel,
+        "exit_speed_deck_mps": at(H["speed_deck"], t_exit),
+        "exit_airspeed_mps": at(H["airspeed"], t_exit),
+        "exit_pitch_deg": math.degrees(at(H["pitch"], t_exit)),
+        "exit_flight_path_deg": math.degrees(at(H["flight_path"], t_exit)),
+        "exit_deck_pitch_deg": math.degrees(at(H["carrier_pitch"], t_exit)),
+        "exit_deck_pitch_rate_dps": math.degrees(at(H["carrier_pitch_rate"], t_exit)),
+        "max_aoa_deg": max_aoa,
+        "min_height_sea_m": min_h,
+        "sink_below_lip_m": h_lip - min_h,
+        "max_stroke_nose_m": float(np.nanmax(H["stroke_nose"])),
+        "max_stroke_main_m": float(max(np.nanmax(H[f"stroke_{g}"]) for g in mains)),
+        "max_load_nose_kN": float(np.nanmax(H["normal_nose"])) / 1e3,
+        "max_load_main_kN": float(max(np.nanmax(H[f"normal_{g}"]) for g in mains)) / 1e3,
+        "exit_aoa_deg": math.degrees(at(H["alpha"], t_exit)),
+        "exit_height_sea_m": exit_h,
+        "lip_height_sea_m": h_lip,
+        "sink_after_exit_m": exit_h - min_h,
+        "max_aoa_time_s": t_aoa - t_rel,
+        "min_height_time_s": t_h - t_rel,
+        "max_strut_nose_kN": float(np.nanmax(H["strut_nose"])) / 1e3,
+        "max_strut_main_kN": float(max(np.nanmax(H[f"strut_{g}"]) for g in mains)) / 1e3,
+        "end_time_s": t_end if math.isfinite(t_end) else float(t[-1]),
+        "end_reason": end.detail if end is not None else "incomplete",
+        "complete": bool(complete),
+    }
+    return row
+
+
+def _extreme(t: np.ndarray, y: np.ndarray, t_exit: float, arg) -> tuple[float, float]:  # noqa: ANN001
+    """(value, time) of the extreme of y from t_exit on: the value interpolated at t_exit and every
+    sample after it; (nan, nan) without an exit."""
+    if not math.isfinite(t_exit):
+        return math.nan, math.nan
+    after = t > t_exit
+    ts = np.concatenate(([t_exit], t[after]))
+    ys = np.concatenate(([np.interp(t_exit, t, y)], y[after]))
+    i = int(arg(ys))
+    return float(ys[i]), float(ts[i])
+
+
+def summary_from_result(result: Any, scenario: Any, run: str | None = None) -> dict[str, Any]:
+    """The summary row of an in-process run (:class:`skijump.sim.runner.RunResult`) of ``scenario``."""
+    name = run if run is not None else str(getattr(scenario, "name", "run"))
+    return summarize(histories_from_result(result, scenario), result.events, scenario, name)
+
+
+# -- bags -> files ------------------------------------------------------------------------------------------
+def load_run(path: Path) -> tuple[Any, dict[str, np.ndarray], list[Event], Bag]:
+    """(scenario, histories, events, bag) of one bag; BagError if it cannot be read."""
+    from skijump.sim.scenario import validate_scenario
+
+    bag = open_bag(Path(path))
+    if not bag.scenario_yaml.strip():
+        raise BagError(f"bag {bag.path} carries no scenario (metadata skijump.scenario or scenario.yaml)")
+    try:
+        scenario = validate_scenario(yaml.safe_load(bag.scenario_yaml), f"{bag.path} scenario")
+    except (ConfigError, yaml.YAMLError) as exc:
+        raise BagError(f"bag {bag.path}: its scenario does not validate: {exc}") from None
+    H, events = histories_from_bag(bag)
+    return scenario, H, events, bag
+
+
+def _unique_labels(names: list[str]) -> list[str]:
+    out: list[str] = []
+    for n in names:
+        label, i = n, 2
+        while label in out:
+            label, i = f"{n}_{i}", i + 1
+        out.append(label)
+    return out
+
+
+def safe_name(label: str) -> str:
+    """A file-system-safe folder name for a run label."""
+    return re.sub(r"[^A-Za-z0-9_.+-]", "_", label) or "run"
+
+
+def analyze(bags: list[Path], out: Path, labels: list[str] | None = None, figures: bool = True) -> list[dict]:
+    """Figures (per run; compared when several) and summary.csv / summary.md in ``out`` (see module
+    docstring). Returns the summary rows."""
+    from skijump.tools import figures as figs
+
+    if not bags:
+        raise ConfigError("bags", "give at least one bag")
+    if labels is not None and len(labels) != len(bags):
+        raise ConfigError("--labels", f"{len(labels)} label(s) for {len(bags)} bag(s); give one label per bag")
+    runs = [load_run(Path(b)) for b in bags]
+    names = labels if labels is not None else [str(s.name) for s, *_ in runs]
+    names = _unique_labels(list(names))
+    rows = [summarize(H, ev, s, name, bag.complete) for name, (s, H, ev, bag) in zip(names, runs, strict=True)]
+    out.mkdir(parents=True, exist_ok=True)
+    if figures:
+        for name, (s, H, ev, _) in zip(names, runs, strict=True):
+            figs.plot_run(H, ev, name, out / "figures" / safe_name(name), lip=lip_height(H, _deck(s)))
+        if len(runs) > 1:
+            figs.plot_comparison([(name, H, ev) for name, (_, H, ev, _) in zip(names, runs, strict=True)],
+                                 out / "figures" / "compare")
+    write_summary(rows, out)
+    return rows
+
+
+def _deck(scenario: Any) -> Any:
+    from skijump.sim.steppers import build_deck
+
+    return build_deck(scenario)
+
+
+def write_summary(rows: list[dict], out: Path) -> tuple[Path, Path]:
+    """``out/summary.csv`` (floats at full precision, repr) and ``out/summary.md`` (rounded)."""
+    out.mkdir(parents=True, exist_ok=True)
+    csv_path, md_path = out / "summary.csv", out / "summary.md"
+    with csv_path.open("w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(ALL_COLUMNS)
+        for r in rows:
+            w.writerow([repr(r[c]) if isinstance(r[c], float) else r[c] for c in ALL_COLUMNS])
+    md_path.write_text(markdown_table(rows) + "\n\n" + _MD_NOTES, encoding="utf-8")
+    return csv_path, md_path
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        return "—" if math.isnan(v) else f"{v:.3f}"
+    return str(v)
+
+
+def markdown_table(rows: list[dict], columns: Sequence[str] = ALL_COLUMNS) -> str:
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(_fmt(r[c]) for c in columns) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+_MD_NOTES = """\
+Times in s after the holdback release (release_time_s: sim time of the release); exit values at the
+ramp_exit event (main axles past the lip), interpolated between macro steps; angles relative to the
+Earth's horizon (flight path: inertial); airspeed relative to the local air; max AoA and min height
+(c.m. above the mean sea surface) over the samples from the exit on; sink_below_lip = lip height above
+the sea at the exit - min height (>= 0: the c.m. sank to or below the lip's exit height); strokes over
+the whole run; loads = tyre normal forces (strut forces: max_strut_*). See skijump.tools.analysis.
+"""
+
+
+# -- CLI ----------------------------------------------------------------------------------------------------
+def add_analyze_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("bags", nargs="+", type=Path, metavar="BAG", help="bag folder(s) (e.g. runs/<run>/bag)")
+    p.add_argument("--out", type=Path, help="output directory (default: analysis/ beside the first bag)")
+    p.add_argument("--labels", nargs="+", metavar="LABEL", help="one legend label per bag (default: scenario names)")
+    p.add_argument("--no-figures", action="store_true", help="write the summary only")
+
+
+def cmd_analyze(args: argparse.Namespace) -> int:
+    out = args.out or Path(args.bags[0]).resolve().parent / "analysis"
+    rows = analyze(list(args.bags), out, args.labels, figures=not args.no_figures)
+    print(markdown_table(rows, COLUMNS))
+    print(f"summary: {out / 'summary.csv'}, {out / 'summary.md'}; figures: {out / 'figures'}")
+    return 0
