@@ -7,8 +7,9 @@ pitch angles, flight-path angles); the legend is each run's label.
 
 ``H`` holds the history arrays of :class:`skijump.sim.runner.RunResult` (or
 :func:`skijump.tools.analysis.histories_from_bag`). Time axes are seconds after the holdback release
-(the paper's 0 s; sim time when there is no release); the release, ramp entry and ramp exit are marked
-(vertical lines on time plots, markers on the trajectory). Angles in degrees, relative to the Earth's
+(the paper's 0 s; sim time when there is no release): one run's figures include the holdback
+(negative times), the comparisons start at the release. The release, ramp entry and ramp exit are
+marked (vertical lines on time plots, markers on the trajectory and on compared curves). Angles in degrees, relative to the Earth's
 horizon unless the title says otherwise.
 """
 
@@ -114,9 +115,10 @@ def _trajectory(path: Path, title: str, runs: list[tuple[str, dict, Sequence[Eve
     fig, ax = plt.subplots(figsize=(9, 4.5))
     symbols = {"release": "o", "ramp_entry": "s", "ramp_exit": "^"}
     for i, (label, H, events) in enumerate(runs):
-        x, _ = _distance(H, events)
+        x, t0 = _distance(H, events)
         color = f"C{i}"
-        ax.plot(x, H["height"], color=color, lw=1.4, label=label if len(runs) > 1 else "c.m. height")
+        keep = H["t"] >= t0 if len(runs) > 1 else np.ones_like(x, dtype=bool)  # compared: from the release on
+        ax.plot(x[keep], H["height"][keep], color=color, lw=1.4, label=label if len(runs) > 1 else "c.m. height")
         for kind, name, _, _ in MARKED:
             te = _first(events, kind)
             if math.isfinite(te):
@@ -141,7 +143,8 @@ def _overlay(path: Path, title: str, ylabel: str, key: str, runs: list[tuple[str
     for i, (label, H, events) in enumerate(runs):
         t0 = _t0(events)
         y = scale(H[key])
-        ax.plot(H["t"] - t0, y, color=f"C{i}", lw=1.4, label=label)
+        keep = H["t"] >= t0  # from the release on, as the paper's figures
+        ax.plot(H["t"][keep] - t0, y[keep], color=f"C{i}", lw=1.4, label=label)
         te = _first(events, "ramp_exit")
         if math.isfinite(te):
             ax.plot(te - t0, np.interp(te, H["t"], y), "^", color=f"C{i}", ms=7, mfc="none",

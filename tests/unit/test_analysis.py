@@ -1,0 +1,245 @@
+"""Analysis of run bags: the bag's histories and summary equal the in-process runner's, the summary
+agrees with the events and with the carrier and deck models evaluated independently, damaged bags
+give BagError, and an independent MCAP reader (mcap + mcap_ros2) decodes the bag with every topic at
+its expected count.
+
+One short run is shared by the module: the paper's scenario with an immediate launch after 0.5 s,
+so the deck exit (~8.7 s) and ~1.3 s of flight fit in 10 s of sim time.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from skijump.errors import BagError
+from skijump.sim.scenario import validate_scenario
+from skijump.sim.steppers import CarrierStepper, build_deck
+from skijump.tools.analysis import (
+    ALL_COLUMNS,
+    COLUMNS,
+    analyze,
+    histories_from_bag,
+    summary_from_result,
+)
+from skijump.tools.bag import RECORDED_TOPICS, open_bag
+from skijump.tools.inprocess import run_in_process
+
+ROOT = Path(__file__).resolve().parents[2]
+REQUIRED = ("run", "release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "exit_speed_deck_mps",
+            "exit_airspeed_mps", "exit_pitch_deg", "exit_flight_path_deg", "exit_deck_pitch_deg",
+            "exit_deck_pitch_rate_dps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m",
+            "max_stroke_nose_m", "max_stroke_main_m", "max_load_nose_kN", "max_load_main_kN")  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    doc = yaml.safe_load((ROOT / "scenarios" / "paper_sea_state_4.yaml").read_text())
+    doc["sim"]["end_time_s"] = 10.0
+    doc["lso"].update(policy="immediate", min_hold_s=0.5)
+    cfg = validate_scenario(doc)
+    base = tmp_path_factory.mktemp("analysis")
+    result = run_in_process(cfg, base / "run" / "bag")
+    assert result.event("ramp_exit") is not None, "the shared run must leave the deck"
+    rows = analyze([base / "run" / "bag", base / "run" / "bag"], base / "out", labels=["first", "second"])
+    return cfg, result, base / "run" / "bag", base / "out", rows
+
+
+def same(a, b) -> bool:
+    return a == b or (isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b))
+
+
+def test_columns_start_with_the_required_ones_in_order():
+    assert COLUMNS == REQUIRED
+    assert ALL_COLUMNS[: len(REQUIRED)] == REQUIRED
+
+
+def test_bag_histories_equal_the_runner_histories(run):
+    cfg, result, bag, _, _ = run
+    H, events = histories_from_bag(open_bag(bag))
+    for key, want in result.histories.items():
+        if key == "t":
+            # header stamps carry integer nanoseconds: at most half a nanosecond of rounding
+            np.testing.assert_allclose(H[key], want, rtol=0, atol=0.5e-9)
+        else:
+            # float64 fields go through CDR unchanged: bit-for-bit
+            np.testing.assert_array_equal(H[key], want, err_msg=key)
+    assert [(e.kind, e.detail) for e in events] == [(e.kind, e.detail) for e in result.events]
+    for got, want in zip(events, result.events, strict=True):
+        assert got.t == pytest.approx(want.t, abs=0.5e-9)  # ns stamps again
+        assert same(got.value, want.value)
+
+
+def test_summary_of_the_bag_equals_the_in_process_summary(run):
+    cfg, result, _, out, rows = run
+    want = summary_from_result(result, cfg, run="first")
+    assert list(rows[0]) == list(ALL_COLUMNS)
+    for c in ALL_COLUMNS:
+        assert same(rows[0][c], want[c]), (c, rows[0][c], want[c])
+    # the same bag under another label gives the same figures
+    assert all(same(rows[1][c], want[c]) for c in ALL_COLUMNS if c != "run")
+    # summary.csv holds the rows at full precision, columns in order
+    with (out / "summary.csv").open() as f:
+        table = list(csv.DictReader(f))
+    assert list(table[0]) == list(ALL_COLUMNS)
+    assert [r["run"] for r in table] == ["first", "second"]
+    for c in ALL_COLUMNS:
+        if isinstance(want[c], float):
+            assert same(float(table[0][c]), want[c]), c
+    md = (out / "summary.md").read_text()
+    assert md.splitlines()[0].startswith("| " + " | ".join(REQUIRED))
+    assert "| first |" in md and "| second |" in md
+
+
+def test_summary_agrees_with_the_events(run):
+    cfg, result, _, _, rows = run
+    row = rows[0]
+    rel, ent, ext = result.event("release"), result.event("ramp_entry"), result.event("ramp_exit")
+    # times come from the events; rounding to the stamps' nanoseconds moves each by <= 0.5 ns
+    assert row["release_time_s"] == pytest.approx(rel.t, abs=1e-9)
+    assert row["ramp_entry_time_s"] == pytest.approx(ent.t - rel.t, abs=1e-9)
+    assert row["ramp_exit_time_s"] == pytest.approx(ext.t - rel.t, abs=1e-9)
+    # the ramp_exit event's value is the model's deck speed at the exact crossing (inner step); the
+    # summary interpolates the macro-step history: the difference is below a tenth of the speed
+    # change over one macro step (|dv| = a dt, a <= 10 m/s^2 on the ramp)
+    dv = 10.0 * cfg.sim.dt_s
+    assert row["exit_speed_deck_mps"] == pytest.approx(ext.value, abs=0.1 * dv)
+    # extremes after the exit: the max_aoa event is the first maximum after the exit, at a step
+    H, t = result.histories, result.t
+    after = t > ext.t
+    ev = result.event("max_aoa")
+    assert ev is not None and ev.t > ext.t
+    assert row["max_aoa_deg"] >= math.degrees(ev.value)
+    # (the summary takes t_exit at the stamps' ns: <= 0.5 ns x |rate| < 50 m/s or deg/s -> < 1e-7)
+    a_exit, h_exit = np.interp(ext.t, t, H["alpha"]), np.interp(ext.t, t, H["height"])
+    assert row["max_aoa_deg"] == pytest.approx(math.degrees(max(np.max(H["alpha"][after]), a_exit)), abs=1e-7)
+    assert row["min_height_sea_m"] == pytest.approx(min(np.min(H["height"][after]), h_exit), abs=1e-7)
+    low = result.event("lowest_point")
+    if low is not None:  # the model tracks the lowest point at macro steps too
+        assert row["min_height_sea_m"] <= low.value + 1e-9
+    assert row["sink_after_exit_m"] >= 0.0
+    # exit values lie between the two macro steps that bracket the exit (linear interpolation)
+    k = int(np.searchsorted(t, ext.t))
+    for col, key, scale in (("exit_pitch_deg", "pitch", math.degrees(1)), ("exit_airspeed_mps", "airspeed", 1.0),
+                            ("exit_flight_path_deg", "flight_path", math.degrees(1))):
+        lo, hi = sorted((H[key][k - 1] * scale, H[key][k] * scale))
+        assert lo - 1e-12 <= row[col] <= hi + 1e-12, col
+    # whole-run maxima: strokes and tyre loads of the runner's histories
+    assert row["max_stroke_nose_m"] == np.max(H["stroke_nose"])
+    assert row["max_load_main_kN"] == max(np.max(H["normal_right_main"]), np.max(H["normal_left_main"])) / 1e3
+    assert row["complete"] is True and row["end_reason"] == "end time"
+
+
+def test_deck_figures_at_the_exit_match_the_carrier_model(run):
+    """Deck pitch, rate and lip height at the exit, against the carrier motion evaluated at the exit
+    time itself and the lip placed with the full rotation R_IS and position s_SI (yaw included)."""
+    cfg, result, _, _, rows = run
+    row = rows[0]
+    t_exit = result.event("ramp_exit").t
+    c = CarrierStepper(cfg).step(t_exit)
+    deck = build_deck(cfg)
+    lip_I = c.position_I + c.R_IS @ np.array([deck.lip_x, 0.0, deck.lip_z])
+    # linear interpolation over one 10 ms step of a ~10 s wave: error <= dt^2/8 * max|f''|, far below
+    # these tolerances (pitch ~0.5 deg amplitude, heave ~1 m, omega ~0.6 rad/s)
+    assert row["exit_deck_pitch_deg"] == pytest.approx(math.degrees(c.euler[1]), abs=1e-4)
+    assert row["exit_deck_pitch_rate_dps"] == pytest.approx(math.degrees(c.euler_rate[1]), abs=1e-3)
+    assert row["lip_height_sea_m"] == pytest.approx(-lip_I[2], abs=1e-3)
+    assert row["sink_below_lip_m"] == pytest.approx(row["lip_height_sea_m"] - row["min_height_sea_m"], abs=1e-12)
+    # the lip is the deck's highest point: above the flat deck's height over the sea, within the ramp rise
+    assert 0.0 < row["lip_height_sea_m"] - (cfg.deck.deck_height_wl_m) < deck.profile.lip_height + 2.0
+
+
+def test_figures_are_written(run):
+    _, _, _, out, _ = run
+    per_run = sorted(p.name for p in (out / "figures" / "first").glob("*.png"))
+    assert per_run == ["fig05_carrier_pitch.png", "fig06_carrier_roll.png", "fig07_trajectory.png",
+                       "fig08_velocity.png", "fig09_aoa.png", "fig10_pitch.png", "fig11_flight_path.png",
+                       "fig12_gear_strokes.png", "fig13_tyre_compressions.png"]  # fmt: skip
+    compare = sorted(p.name for p in (out / "figures" / "compare").glob("*.png"))
+    assert compare == ["fig14_trajectories.png", "fig15_airspeeds.png", "fig16_aoa.png", "fig17_pitch.png",
+                       "fig18_flight_path.png"]  # fmt: skip
+    for p in [*(out / "figures" / "first").glob("*.png"), *(out / "figures" / "compare").glob("*.png")]:
+        data = p.read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, p  # a drawn plot, not an empty canvas
+
+
+def _damaged(run, tmp_path: Path, how: str) -> Path:
+    bag = tmp_path / how
+    shutil.copytree(run[2], bag)
+    f = next(bag.glob("*.mcap"))
+    data = bytearray(f.read_bytes())
+    if how == "truncated":
+        data = data[: len(data) // 2]
+    elif how == "garbled":  # 4 KiB in the middle: spans several records' opcode/length fields
+        n = len(data) // 2
+        data[n : n + 4096] = b"\xa5" * 4096
+    elif how == "no_magic":
+        data[:8] = bytes(8)
+    f.write_bytes(bytes(data))
+    return bag
+
+
+@pytest.mark.parametrize("how", ["truncated", "garbled", "no_magic"])
+def test_a_damaged_bag_gives_a_clear_bag_error(run, tmp_path, how):
+    bag = _damaged(run, tmp_path, how)
+    with pytest.raises(BagError) as err:
+        analyze([bag], tmp_path / "out", figures=False)
+    msg = str(err.value)
+    assert str(bag) in msg and ("corrupt" in msg or "not a readable" in msg), msg
+    assert "Traceback" not in msg
+
+
+def test_a_missing_bag_gives_a_bag_error(tmp_path):
+    with pytest.raises(BagError, match="no bag at"):
+        analyze([tmp_path / "nothing"], tmp_path / "out")
+
+
+def test_cmd_analyze_raises_bag_error_for_a_damaged_bag(run, tmp_path):
+    import argparse
+
+    from skijump.tools.analysis import add_analyze_arguments, cmd_analyze
+
+    p = argparse.ArgumentParser()
+    add_analyze_arguments(p)
+    args = p.parse_args([str(_damaged(run, tmp_path, "truncated")), "--out", str(tmp_path / "o")])
+    with pytest.raises(BagError, match="not a readable rosbag2 bag"):
+        cmd_analyze(args)  # skijump.cli.main prints a SkijumpError as one line (exit code 1)
+
+
+def test_an_independent_reader_decodes_the_bag_with_the_expected_counts(run):
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
+    cfg, result, bag, _, _ = run
+    n = len(result.t) - 1  # the final step N: steps 0..N
+    want = {t: n + 1 for t in ("/clock", "/lockstep/tick", "/carrier/deck_state", "/aircraft/state", "/aircraft/gear")}
+    want |= {t: n for t in ("/airwake/wind", "/pilot/input", "/lso/launch_command", "/lso/status")}
+    want["/aircraft/events"] = len(result.events)
+    assert set(want) == set(RECORDED_TOPICS)
+
+    counts = dict.fromkeys(want, 0)
+    alpha, kinds = [], []
+    with next(bag.glob("*.mcap")).open("rb") as f:
+        for schema, channel, _, msg in make_reader(f, decoder_factories=[DecoderFactory()]).iter_decoded_messages():
+            assert schema.name == RECORDED_TOPICS[channel.topic]
+            counts[channel.topic] += 1
+            if channel.topic == "/aircraft/state":
+                alpha.append(msg.alpha)
+            elif channel.topic == "/aircraft/events":
+                kinds.append(msg.kind)
+    assert counts == want
+    np.testing.assert_array_equal(alpha, result.histories["alpha"])  # decoded values, bit for bit
+    assert kinds == [e.kind for e in result.events]
+
+    b = open_bag(bag)  # and with rosbags (the project's reader)
+    assert b.complete and b.counts == want
+    seen = dict.fromkeys(want, 0)
+    for m in b.messages():
+        seen[m.topic] += 1
+    assert seen == want
