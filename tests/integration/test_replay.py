@@ -22,7 +22,7 @@ from skijump.tools.inprocess import run_in_process
 
 ROOT = Path(__file__).resolve().parents[2]
 
-SINK = r'''
+SINK = r"""
 import importlib, json, sys, time
 import rclpy
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -50,7 +50,7 @@ with open(out, "w") as f:
         f.write(json.dumps({"topic": topic, "data": data.hex(), "t": t}) + "\n")
 node.destroy_node()
 rclpy.shutdown()
-'''
+"""
 
 
 @pytest.fixture(scope="module")
@@ -67,9 +67,13 @@ def same_cdr(received: bytes, recorded: bytes) -> bool:
     """The same serialized message: encapsulation kind and payload equal, up to the trailing alignment
     padding that Fast DDS adds to a payload (to a multiple of 4 bytes; DDS-XTypes 1.3, 7.6.3.1.2; the
     options field, bytes 2-3, may or may not record it): at most 3 extra zero bytes."""
-    extra = received[len(recorded):]
-    return (len(extra) <= 3 and not any(extra) and received[:2] == recorded[:2]
-            and received[4 : len(recorded)] == recorded[4:])
+    extra = received[len(recorded) :]
+    return (
+        len(extra) <= 3
+        and not any(extra)
+        and received[:2] == recorded[:2]
+        and received[4 : len(recorded)] == recorded[4:]
+    )
 
 
 def same_lists(received: list[bytes] | None, recorded: list[bytes]) -> bool:
@@ -87,14 +91,34 @@ def start_sink(tmp: Path, bag: Path, expected: int, domain_id: int) -> tuple[sub
     script, out = tmp / "sink.py", tmp / "received.jsonl"
     script.write_text(SINK)
     topics = open_bag(bag).topics
-    proc = subprocess.Popen([sys.executable, str(script), json.dumps(topics), str(expected), str(out)],
-                            env=env_for(domain_id), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    proc = subprocess.Popen(
+        [sys.executable, str(script), json.dumps(topics), str(expected), str(out)],
+        env=env_for(domain_id),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
     return proc, out
 
 
 def replay(bag: Path, domain_id: int, *args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "skijump.tools.replay", str(bag), "--domain-id", str(domain_id),
-                           "--json", *args], env=env_for(domain_id), capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "skijump.tools.replay",
+            str(bag),
+            "--domain-id",
+            str(domain_id),
+            "--json",
+            *args,
+        ],
+        env=env_for(domain_id),
+        check=False,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 def received(sink: subprocess.Popen, out: Path) -> list[dict]:
@@ -133,7 +157,17 @@ def test_paced_replay_keeps_the_pace_and_the_topic_filter(bag, tmp_path, domain_
     total = sum(len(v) for v in want.values())
     rate = 2.0
     sink, out = start_sink(tmp_path, bag, total, domain_id)
-    r = replay(bag, domain_id, "--rate", str(rate), "--topics", *topics, "--wait-all", "--wait", "30")
+    r = replay(
+        bag,
+        domain_id,
+        "--rate",
+        str(rate),
+        "--topics",
+        *topics,
+        "--wait-all",
+        "--wait",
+        "30",
+    )
     assert r.returncode == 0, r.stderr
     stats = json.loads(r.stdout.strip().splitlines()[-1])
     got = received(sink, out)

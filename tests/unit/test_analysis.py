@@ -47,7 +47,11 @@ def run(tmp_path_factory):
     base = tmp_path_factory.mktemp("analysis")
     result = run_in_process(cfg, base / "run" / "bag")
     assert result.event("ramp_exit") is not None, "the shared run must leave the deck"
-    rows = analyze([base / "run" / "bag", base / "run" / "bag"], base / "out", labels=["first", "second"])
+    rows = analyze(
+        [base / "run" / "bag", base / "run" / "bag"],
+        base / "out",
+        labels=["first", "second"],
+    )
     return cfg, result, base / "run" / "bag", base / "out", rows
 
 
@@ -61,7 +65,7 @@ def test_columns_start_with_the_required_ones_in_order():
 
 
 def test_bag_histories_equal_the_runner_histories(run):
-    cfg, result, bag, _, _ = run
+    _cfg, result, bag, _, _ = run
     H, events = histories_from_bag(open_bag(bag))
     for key, want in result.histories.items():
         if key == "t":
@@ -100,7 +104,11 @@ def test_summary_of_the_bag_equals_the_in_process_summary(run):
 def test_summary_agrees_with_the_events(run):
     cfg, result, _, _, rows = run
     row = rows[0]
-    rel, ent, ext = result.event("release"), result.event("ramp_entry"), result.event("ramp_exit")
+    rel, ent, ext = (
+        result.event("release"),
+        result.event("ramp_entry"),
+        result.event("ramp_exit"),
+    )
     # times come from the events; rounding to the stamps' nanoseconds moves each by <= 0.5 ns
     assert row["release_time_s"] == pytest.approx(rel.t, abs=1e-9)
     assert row["ramp_entry_time_s"] == pytest.approx(ent.t - rel.t, abs=1e-9)
@@ -126,8 +134,11 @@ def test_summary_agrees_with_the_events(run):
     assert row["sink_after_exit_m"] >= 0.0
     # exit values lie between the two macro steps that bracket the exit (linear interpolation)
     k = int(np.searchsorted(t, ext.t))
-    for col, key, scale in (("exit_pitch_deg", "pitch", math.degrees(1)), ("exit_airspeed_mps", "airspeed", 1.0),
-                            ("exit_flight_path_deg", "flight_path", math.degrees(1))):
+    for col, key, scale in (
+        ("exit_pitch_deg", "pitch", math.degrees(1)),
+        ("exit_airspeed_mps", "airspeed", 1.0),
+        ("exit_flight_path_deg", "flight_path", math.degrees(1)),
+    ):
         lo, hi = sorted((H[key][k - 1] * scale, H[key][k] * scale))
         assert lo - 1e-12 <= row[col] <= hi + 1e-12, col
     # whole-run maxima: strokes and tyre loads of the runner's histories
@@ -164,7 +175,10 @@ def test_figures_are_written(run):
     compare = sorted(p.name for p in (out / "figures" / "compare").glob("*.png"))
     assert compare == ["fig14_trajectories.png", "fig15_airspeeds.png", "fig16_aoa.png", "fig17_pitch.png",
                        "fig18_flight_path.png"]  # fmt: skip
-    for p in [*(out / "figures" / "first").glob("*.png"), *(out / "figures" / "compare").glob("*.png")]:
+    for p in [
+        *(out / "figures" / "first").glob("*.png"),
+        *(out / "figures" / "compare").glob("*.png"),
+    ]:
         data = p.read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, p  # a drawn plot, not an empty canvas
 
@@ -216,9 +230,18 @@ def test_an_independent_reader_decodes_the_bag_with_the_expected_counts(run):
     from mcap.reader import make_reader
     from mcap_ros2.decoder import DecoderFactory
 
-    cfg, result, bag, _, _ = run
+    _cfg, result, bag, _, _ = run
     n = len(result.t) - 1  # the final step N: steps 0..N
-    want = {t: n + 1 for t in ("/clock", "/lockstep/tick", "/carrier/deck_state", "/aircraft/state", "/aircraft/gear")}
+    want = {
+        t: n + 1
+        for t in (
+            "/clock",
+            "/lockstep/tick",
+            "/carrier/deck_state",
+            "/aircraft/state",
+            "/aircraft/gear",
+        )
+    }
     want |= {t: n for t in ("/airwake/wind", "/pilot/input", "/lso/launch_command", "/lso/status")}
     want["/aircraft/events"] = len(result.events)
     assert set(want) == set(RECORDED_TOPICS)

@@ -98,21 +98,37 @@ def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
     for m in bag.messages(ANALYSIS_TOPICS):
         msg = bag.decode(m)
         if m.topic == EVENTS:
-            events.append(Event(t=_ns(msg) / NS_PER_S, kind=msg.kind, value=float(msg.value), detail=msg.detail))
+            events.append(
+                Event(
+                    t=_ns(msg) / NS_PER_S,
+                    kind=msg.kind,
+                    value=float(msg.value),
+                    detail=msg.detail,
+                )
+            )
         else:
             by_topic[m.topic][int(msg.step)] = msg
     if not ac:
         raise BagError(f"bag {bag.path} holds no /aircraft/state messages: nothing to analyse")
     n = max(ac)
-    for name, held in (("/aircraft/state", ac), ("/aircraft/gear", gear), ("/carrier/deck_state", deck)):
+    for name, held in (
+        ("/aircraft/state", ac),
+        ("/aircraft/gear", gear),
+        ("/carrier/deck_state", deck),
+    ):
         missing = sorted(set(range(n + 1)) - set(held))
         if missing:
-            raise BagError(f"bag {bag.path}: {name} misses step(s) {missing[:5]}{' ...' if len(missing) > 5 else ''} of 0..{n}")
+            raise BagError(
+                f"bag {bag.path}: {name} misses step(s) {missing[:5]}{' ...' if len(missing) > 5 else ''} of 0..{n}"
+            )
     H = {k: np.full(n + 1, np.nan) for k in _history_names()}
     last_w = last_p = None
     for k in range(n + 1):
         a, c, g = ac[k], deck[k], gear[k]
-        w, p = wind.get(k, last_w), pil.get(k, last_p)  # the final step holds the last inputs, as the runner does
+        w, p = (
+            wind.get(k, last_w),
+            pil.get(k, last_p),
+        )  # the final step holds the last inputs, as the runner does
         last_w, last_p = w, p
         H["t"][k] = _ns(a) / NS_PER_S
         H["phase"][k] = a.phase
@@ -186,8 +202,13 @@ def lip_height(H: dict[str, np.ndarray], deck: Any) -> np.ndarray:
     return H["carrier_heave"] - (R[2][0] * deck.lip_x + R[2][2] * deck.lip_z)
 
 
-def summarize(H: dict[str, np.ndarray], events: Sequence[Event], scenario: Any, run: str,
-              complete: bool = True) -> dict[str, Any]:
+def summarize(
+    H: dict[str, np.ndarray],
+    events: Sequence[Event],
+    scenario: Any,
+    run: str,
+    complete: bool = True,
+) -> dict[str, Any]:
     """The summary row (:data:`ALL_COLUMNS`) of one run from its histories and events."""
     from skijump.sim.steppers import build_deck
 
@@ -200,7 +221,12 @@ def summarize(H: dict[str, np.ndarray], events: Sequence[Event], scenario: Any, 
         e = first.get(kind)
         return float(_ns_time(e.t)) if e is not None else math.nan
 
-    t_rel, t_ent, t_exit, t_end = ev_t("release"), ev_t("ramp_entry"), ev_t("ramp_exit"), ev_t("end")
+    t_rel, t_ent, t_exit, t_end = (
+        ev_t("release"),
+        ev_t("ramp_entry"),
+        ev_t("ramp_exit"),
+        ev_t("end"),
+    )
 
     def at(y: np.ndarray, te: float) -> float:
         return float(np.interp(te, t, y)) if math.isfinite(te) else math.nan
@@ -245,7 +271,7 @@ def summarize(H: dict[str, np.ndarray], events: Sequence[Event], scenario: Any, 
     return row
 
 
-def _extreme(t: np.ndarray, y: np.ndarray, t_exit: float, arg) -> tuple[float, float]:  # noqa: ANN001
+def _extreme(t: np.ndarray, y: np.ndarray, t_exit: float, arg) -> tuple[float, float]:
     """(value, time) of the extreme of y from t_exit on: the value interpolated at t_exit and every
     sample after it; (nan, nan) without an exit."""
     if not math.isfinite(t_exit):
@@ -302,7 +328,10 @@ def analyze(bags: list[Path], out: Path, labels: list[str] | None = None, figure
     if not bags:
         raise ConfigError("bags", "give at least one bag")
     if labels is not None and len(labels) != len(bags):
-        raise ConfigError("--labels", f"{len(labels)} label(s) for {len(bags)} bag(s); give one label per bag")
+        raise ConfigError(
+            "--labels",
+            f"{len(labels)} label(s) for {len(bags)} bag(s); give one label per bag",
+        )
     runs = [load_run(Path(b)) for b in bags]
     names = labels if labels is not None else [str(s.name) for s, *_ in runs]
     names = _unique_labels(list(names))
@@ -310,10 +339,18 @@ def analyze(bags: list[Path], out: Path, labels: list[str] | None = None, figure
     out.mkdir(parents=True, exist_ok=True)
     if figures:
         for name, (s, H, ev, _) in zip(names, runs, strict=True):
-            figs.plot_run(H, ev, name, out / "figures" / safe_name(name), lip=lip_height(H, _deck(s)))
+            figs.plot_run(
+                H,
+                ev,
+                name,
+                out / "figures" / safe_name(name),
+                lip=lip_height(H, _deck(s)),
+            )
         if len(runs) > 1:
-            figs.plot_comparison([(name, H, ev) for name, (_, H, ev, _) in zip(names, runs, strict=True)],
-                                 out / "figures" / "compare")
+            figs.plot_comparison(
+                [(name, H, ev) for name, (_, H, ev, _) in zip(names, runs, strict=True)],
+                out / "figures" / "compare",
+            )
     write_summary(rows, out)
     return rows
 
@@ -363,9 +400,24 @@ the whole run; loads = tyre normal forces (strut forces: max_strut_*). See skiju
 
 # -- CLI ----------------------------------------------------------------------------------------------------
 def add_analyze_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("bags", nargs="+", type=Path, metavar="BAG", help="bag folder(s) (e.g. runs/<run>/bag)")
-    p.add_argument("--out", type=Path, help="output directory (default: analysis/ beside the first bag)")
-    p.add_argument("--labels", nargs="+", metavar="LABEL", help="one legend label per bag (default: scenario names)")
+    p.add_argument(
+        "bags",
+        nargs="+",
+        type=Path,
+        metavar="BAG",
+        help="bag folder(s) (e.g. runs/<run>/bag)",
+    )
+    p.add_argument(
+        "--out",
+        type=Path,
+        help="output directory (default: analysis/ beside the first bag)",
+    )
+    p.add_argument(
+        "--labels",
+        nargs="+",
+        metavar="LABEL",
+        help="one legend label per bag (default: scenario names)",
+    )
     p.add_argument("--no-figures", action="store_true", help="write the summary only")
 
 

@@ -22,17 +22,21 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from skijump.models.states import GEAR_NAMES, Event  # noqa: E402
+from skijump.models.states import GEAR_NAMES, Event
 
 MARKED = (("release", "release", "k", ":"), ("ramp_entry", "ramp entry", "C0", "--"),
           ("ramp_exit", "ramp exit", "C3", "--"))  # fmt: skip
-GEAR_LABELS = {"nose": "nose gear", "right_main": "right main gear", "left_main": "left main gear"}
+GEAR_LABELS = {
+    "nose": "nose gear",
+    "right_main": "right main gear",
+    "left_main": "left main gear",
+}
 
 
-def _save(fig, path: Path) -> None:  # noqa: ANN001
+def _save(fig, path: Path) -> None:
     fig.subplots_adjust(left=0.1, right=0.97, bottom=0.12, top=0.91)  # fixed margins: no layout pass
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -47,15 +51,22 @@ def _t0(events: Sequence[Event]) -> float:
     return t if math.isfinite(t) else 0.0
 
 
-def _mark_times(ax, events: Sequence[Event], t0: float) -> None:  # noqa: ANN001
+def _mark_times(ax, events: Sequence[Event], t0: float) -> None:
     for kind, label, color, ls in MARKED:
         t = _first(events, kind)
         if math.isfinite(t):
             ax.axvline(t - t0, color=color, ls=ls, lw=1.0, label=f"{label} ({t - t0:.2f} s)")
 
 
-def _time_figure(path: Path, title: str, ylabel: str, t: np.ndarray, series: list[tuple[str, np.ndarray]],
-                 events: Sequence[Event], t0: float) -> Path:
+def _time_figure(
+    path: Path,
+    title: str,
+    ylabel: str,
+    t: np.ndarray,
+    series: list[tuple[str, np.ndarray]],
+    events: Sequence[Event],
+    t0: float,
+) -> Path:
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for label, y in series:
         ax.plot(t, y, lw=1.4, label=label)
@@ -69,8 +80,13 @@ def _time_figure(path: Path, title: str, ylabel: str, t: np.ndarray, series: lis
     return path
 
 
-def plot_run(H: dict[str, np.ndarray], events: Sequence[Event], label: str, out_dir: Path,
-             lip: np.ndarray | None = None) -> list[Path]:
+def plot_run(
+    H: dict[str, np.ndarray],
+    events: Sequence[Event],
+    label: str,
+    out_dir: Path,
+    lip: np.ndarray | None = None,
+) -> list[Path]:
     """Figs. 5-13 of one run as PNG files in ``out_dir``; ``lip`` (optional) the ramp lip's height above
     the sea at each sample, drawn on the trajectory at the exit."""
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -78,27 +94,91 @@ def plot_run(H: dict[str, np.ndarray], events: Sequence[Event], label: str, out_
     t = H["t"] - t0
     deg = np.degrees
     paths = [
-        _time_figure(out_dir / "fig05_carrier_pitch.png", f"Fig. 5  Carrier pitch angle ({label})",
-                     "pitch angle (deg, bow up +)", t, [("carrier pitch", deg(H["carrier_pitch"]))], events, t0),
-        _time_figure(out_dir / "fig06_carrier_roll.png", f"Fig. 6  Carrier roll angle ({label})",
-                     "roll angle (deg, starboard down +)", t, [("carrier roll", deg(H["carrier_roll"]))], events, t0),
-        _trajectory(out_dir / "fig07_trajectory.png", f"Fig. 7  Trajectory profile ({label})",
-                    [(label, H, events)], lip=lip),
-        _time_figure(out_dir / "fig08_velocity.png", f"Fig. 8  Velocity ({label})", "speed (m/s)", t,
-                     [("relative to the deck", H["speed_deck"]), ("airspeed (relative to the local air)", H["airspeed"]),
-                      ("inertial (relative to the Earth)", H["speed_I"])], events, t0),
-        _time_figure(out_dir / "fig09_aoa.png", f"Fig. 9  Angle of attack ({label})", "angle of attack (deg)", t,
-                     [("angle of attack", deg(H["alpha"]))], events, t0),
-        _time_figure(out_dir / "fig10_pitch.png", f"Fig. 10  Pitch angle ({label})",
-                     "pitch angle (deg, relative to the horizon)", t,
-                     [("pitch angle", deg(H["pitch"])), ("pitch relative to the deck", deg(H["pitch_deck"]))], events, t0),
-        _time_figure(out_dir / "fig11_flight_path.png", f"Fig. 11  Flight-path angle ({label})",
-                     "inertial flight-path angle (deg, climb +)", t,
-                     [("flight-path angle", deg(H["flight_path"]))], events, t0),
-        _time_figure(out_dir / "fig12_gear_strokes.png", f"Fig. 12  Strut strokes of the landing gears ({label})",
-                     "stroke (m, compression +)", t, [(GEAR_LABELS[g], H[f"stroke_{g}"]) for g in GEAR_NAMES], events, t0),
-        _time_figure(out_dir / "fig13_tyre_compressions.png", f"Fig. 13  Tyre compressions ({label})",
-                     "tyre compression (m)", t, [(GEAR_LABELS[g], H[f"tyre_{g}"]) for g in GEAR_NAMES], events, t0),
+        _time_figure(
+            out_dir / "fig05_carrier_pitch.png",
+            f"Fig. 5  Carrier pitch angle ({label})",
+            "pitch angle (deg, bow up +)",
+            t,
+            [("carrier pitch", deg(H["carrier_pitch"]))],
+            events,
+            t0,
+        ),
+        _time_figure(
+            out_dir / "fig06_carrier_roll.png",
+            f"Fig. 6  Carrier roll angle ({label})",
+            "roll angle (deg, starboard down +)",
+            t,
+            [("carrier roll", deg(H["carrier_roll"]))],
+            events,
+            t0,
+        ),
+        _trajectory(
+            out_dir / "fig07_trajectory.png",
+            f"Fig. 7  Trajectory profile ({label})",
+            [(label, H, events)],
+            lip=lip,
+        ),
+        _time_figure(
+            out_dir / "fig08_velocity.png",
+            f"Fig. 8  Velocity ({label})",
+            "speed (m/s)",
+            t,
+            [
+                ("relative to the deck", H["speed_deck"]),
+                ("airspeed (relative to the local air)", H["airspeed"]),
+                ("inertial (relative to the Earth)", H["speed_I"]),
+            ],
+            events,
+            t0,
+        ),
+        _time_figure(
+            out_dir / "fig09_aoa.png",
+            f"Fig. 9  Angle of attack ({label})",
+            "angle of attack (deg)",
+            t,
+            [("angle of attack", deg(H["alpha"]))],
+            events,
+            t0,
+        ),
+        _time_figure(
+            out_dir / "fig10_pitch.png",
+            f"Fig. 10  Pitch angle ({label})",
+            "pitch angle (deg, relative to the horizon)",
+            t,
+            [
+                ("pitch angle", deg(H["pitch"])),
+                ("pitch relative to the deck", deg(H["pitch_deck"])),
+            ],
+            events,
+            t0,
+        ),
+        _time_figure(
+            out_dir / "fig11_flight_path.png",
+            f"Fig. 11  Flight-path angle ({label})",
+            "inertial flight-path angle (deg, climb +)",
+            t,
+            [("flight-path angle", deg(H["flight_path"]))],
+            events,
+            t0,
+        ),
+        _time_figure(
+            out_dir / "fig12_gear_strokes.png",
+            f"Fig. 12  Strut strokes of the landing gears ({label})",
+            "stroke (m, compression +)",
+            t,
+            [(GEAR_LABELS[g], H[f"stroke_{g}"]) for g in GEAR_NAMES],
+            events,
+            t0,
+        ),
+        _time_figure(
+            out_dir / "fig13_tyre_compressions.png",
+            f"Fig. 13  Tyre compressions ({label})",
+            "tyre compression (m)",
+            t,
+            [(GEAR_LABELS[g], H[f"tyre_{g}"]) for g in GEAR_NAMES],
+            events,
+            t0,
+        ),
     ]
     return paths
 
@@ -110,20 +190,37 @@ def _distance(H: dict[str, np.ndarray], events: Sequence[Event]) -> tuple[np.nda
     return H["x_I"] - x0, t0
 
 
-def _trajectory(path: Path, title: str, runs: list[tuple[str, dict, Sequence[Event]]],
-                lip: np.ndarray | None = None) -> Path:
+def _trajectory(
+    path: Path,
+    title: str,
+    runs: list[tuple[str, dict, Sequence[Event]]],
+    lip: np.ndarray | None = None,
+) -> Path:
     fig, ax = plt.subplots(figsize=(9, 4.5))
     symbols = {"release": "o", "ramp_entry": "s", "ramp_exit": "^"}
     for i, (label, H, events) in enumerate(runs):
         x, t0 = _distance(H, events)
         color = f"C{i}"
         keep = H["t"] >= t0 if len(runs) > 1 else np.ones_like(x, dtype=bool)  # compared: from the release on
-        ax.plot(x[keep], H["height"][keep], color=color, lw=1.4, label=label if len(runs) > 1 else "c.m. height")
+        ax.plot(
+            x[keep],
+            H["height"][keep],
+            color=color,
+            lw=1.4,
+            label=label if len(runs) > 1 else "c.m. height",
+        )
         for kind, name, _, _ in MARKED:
             te = _first(events, kind)
             if math.isfinite(te):
-                ax.plot(np.interp(te, H["t"], x), np.interp(te, H["t"], H["height"]), symbols[kind],
-                        color=color, ms=7, mfc="none", label=name if i == 0 else None)
+                ax.plot(
+                    np.interp(te, H["t"], x),
+                    np.interp(te, H["t"], H["height"]),
+                    symbols[kind],
+                    color=color,
+                    ms=7,
+                    mfc="none",
+                    label=name if i == 0 else None,
+                )
         t_exit = _first(events, "ramp_exit")
         if lip is not None and math.isfinite(t_exit):
             h = float(np.interp(t_exit, H["t"], lip))
@@ -137,8 +234,14 @@ def _trajectory(path: Path, title: str, runs: list[tuple[str, dict, Sequence[Eve
     return path
 
 
-def _overlay(path: Path, title: str, ylabel: str, key: str, runs: list[tuple[str, dict, Sequence[Event]]],
-             scale=lambda y: y) -> Path:  # noqa: ANN001
+def _overlay(
+    path: Path,
+    title: str,
+    ylabel: str,
+    key: str,
+    runs: list[tuple[str, dict, Sequence[Event]]],
+    scale=lambda y: y,
+) -> Path:
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for i, (label, H, events) in enumerate(runs):
         t0 = _t0(events)
@@ -147,8 +250,15 @@ def _overlay(path: Path, title: str, ylabel: str, key: str, runs: list[tuple[str
         ax.plot(H["t"][keep] - t0, y[keep], color=f"C{i}", lw=1.4, label=label)
         te = _first(events, "ramp_exit")
         if math.isfinite(te):
-            ax.plot(te - t0, np.interp(te, H["t"], y), "^", color=f"C{i}", ms=7, mfc="none",
-                    label="ramp exit" if i == 0 else None)
+            ax.plot(
+                te - t0,
+                np.interp(te, H["t"], y),
+                "^",
+                color=f"C{i}",
+                ms=7,
+                mfc="none",
+                label="ramp exit" if i == 0 else None,
+            )
     ax.set_title(title)
     ax.set_xlabel("time after holdback release (s)")
     ax.set_ylabel(ylabel)
@@ -162,11 +272,40 @@ def plot_comparison(runs: list[tuple[str, dict, Sequence[Event]]], out_dir: Path
     """Figs. 14-18: the runs (label, histories, events) overlaid, PNG files in ``out_dir``."""
     out_dir.mkdir(parents=True, exist_ok=True)
     return [
-        _trajectory(out_dir / "fig14_trajectories.png", "Fig. 14  Ski-jump takeoff trajectories", runs),
-        _overlay(out_dir / "fig15_airspeeds.png", "Fig. 15  Airspeeds", "airspeed (m/s)", "airspeed", runs),
-        _overlay(out_dir / "fig16_aoa.png", "Fig. 16  Angles of attack", "angle of attack (deg)", "alpha", runs, np.degrees),
-        _overlay(out_dir / "fig17_pitch.png", "Fig. 17  Pitch angles", "pitch angle (deg, relative to the horizon)",
-                 "pitch", runs, np.degrees),
-        _overlay(out_dir / "fig18_flight_path.png", "Fig. 18  Flight-path angles",
-                 "inertial flight-path angle (deg, climb +)", "flight_path", runs, np.degrees),
+        _trajectory(
+            out_dir / "fig14_trajectories.png",
+            "Fig. 14  Ski-jump takeoff trajectories",
+            runs,
+        ),
+        _overlay(
+            out_dir / "fig15_airspeeds.png",
+            "Fig. 15  Airspeeds",
+            "airspeed (m/s)",
+            "airspeed",
+            runs,
+        ),
+        _overlay(
+            out_dir / "fig16_aoa.png",
+            "Fig. 16  Angles of attack",
+            "angle of attack (deg)",
+            "alpha",
+            runs,
+            np.degrees,
+        ),
+        _overlay(
+            out_dir / "fig17_pitch.png",
+            "Fig. 17  Pitch angles",
+            "pitch angle (deg, relative to the horizon)",
+            "pitch",
+            runs,
+            np.degrees,
+        ),
+        _overlay(
+            out_dir / "fig18_flight_path.png",
+            "Fig. 18  Flight-path angles",
+            "inertial flight-path angle (deg, climb +)",
+            "flight_path",
+            runs,
+            np.degrees,
+        ),
     ]

@@ -20,7 +20,12 @@ from pathlib import Path
 from skijump.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[3]
-MODES = (("B-", "paper_b_minus"), ("B+", "paper_b_plus"), ("C-", "paper_c_minus"), ("C+", "paper_c_plus"))
+MODES = (
+    ("B-", "paper_b_minus"),
+    ("B+", "paper_b_plus"),
+    ("C-", "paper_c_minus"),
+    ("C+", "paper_c_plus"),
+)
 
 
 def run_mode(scenario_file: str, bag: str, end_time_s: float | None = None) -> str:
@@ -39,8 +44,12 @@ def run_mode(scenario_file: str, bag: str, end_time_s: float | None = None) -> s
     return bag
 
 
-def run_modes(out: Path, end_time_s: float | None = None, jobs: int | None = None,
-              scenarios_dir: Path = ROOT / "scenarios") -> list[dict]:
+def run_modes(
+    out: Path,
+    end_time_s: float | None = None,
+    jobs: int | None = None,
+    scenarios_dir: Path = ROOT / "scenarios",
+) -> list[dict]:
     """Run B-, B+, C-, C+ and analyse them into ``out``; returns the summary rows."""
     from skijump.tools.analysis import analyze
 
@@ -51,14 +60,31 @@ def run_modes(out: Path, end_time_s: float | None = None, jobs: int | None = Non
     bags = [out / name / "bag" for _, name in MODES]
     workers = max(1, min(len(MODES), jobs or os.cpu_count() or 1))
     with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
-        done = list(pool.map(run_mode, [str(f) for f in files], [str(b) for b in bags], [end_time_s] * len(files)))
+        done = list(
+            pool.map(
+                run_mode,
+                [str(f) for f in files],
+                [str(b) for b in bags],
+                [end_time_s] * len(files),
+            )
+        )
     return analyze([Path(b) for b in done], out, [label for label, _ in MODES])
 
 
 def add_modes_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, help="output directory (default runs/modes-<time>)")
-    p.add_argument("--end-time", type=float, metavar="S", help="override sim.end_time_s of the four scenarios")
-    p.add_argument("--jobs", type=int, metavar="N", help="runs in parallel (default: one per CPU, at most 4)")
+    p.add_argument(
+        "--end-time",
+        type=float,
+        metavar="S",
+        help="override sim.end_time_s of the four scenarios",
+    )
+    p.add_argument(
+        "--jobs",
+        type=int,
+        metavar="N",
+        help="runs in parallel (default: one per CPU, at most 4)",
+    )
 
 
 def cmd_modes(args: argparse.Namespace) -> int:

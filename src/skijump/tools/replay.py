@@ -47,9 +47,16 @@ def _qos(topic: str) -> Any:
     return {T.CLOCK: T.CLOCK_QOS, T.TICK: T.PROTOCOL_QOS}.get(topic, T.DATA_QOS)
 
 
-def replay(bag: Path, rate: float | None = 1.0, topics: list[str] | None = None, domain_id: int = 0,
-           wait_s: float = 10.0, delay_s: float = 0.5, wait_all: bool = False,
-           log: Any = None) -> dict[str, Any]:
+def replay(
+    bag: Path,
+    rate: float | None = 1.0,
+    topics: list[str] | None = None,
+    domain_id: int = 0,
+    wait_s: float = 10.0,
+    delay_s: float = 0.5,
+    wait_all: bool = False,
+    log: Any = None,
+) -> dict[str, Any]:
     """Republish ``bag`` (see module docstring). Returns statistics: ``counts`` per topic, ``matched``
     (whether a subscriber was matched before the start), ``publish_wall_s`` (first to last publish),
     ``span_s`` (the bag's log-time span of the replayed messages)."""
@@ -58,12 +65,18 @@ def replay(bag: Path, rate: float | None = 1.0, topics: list[str] | None = None,
 
     say = log or (lambda text: print(f"replay: {text}", file=sys.stderr, flush=True))
     if rate is not None and not rate > 0.0:
-        raise ConfigError("--rate", f"{rate} is not a positive rate (1 = the recorded pace; --asap: as fast as possible)")
+        raise ConfigError(
+            "--rate",
+            f"{rate} is not a positive rate (1 = the recorded pace; --asap: as fast as possible)",
+        )
     b = open_bag(Path(bag))
     selected = list(b.topics) if topics is None else list(dict.fromkeys(topics))
     unknown = [t for t in selected if t not in b.topics]
     if unknown:
-        raise ConfigError("--topics", f"{', '.join(unknown)} not in the bag; it holds {', '.join(sorted(b.topics))}")
+        raise ConfigError(
+            "--topics",
+            f"{', '.join(unknown)} not in the bag; it holds {', '.join(sorted(b.topics))}",
+        )
     total = sum(b.counts.get(t, 0) for t in selected)
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=domain_id)
@@ -107,7 +120,12 @@ def replay(bag: Path, rate: float | None = 1.0, topics: list[str] | None = None,
             pub.wait_for_all_acked(ack_timeout)
         span = (t_last - t_first) / 1e9 if t_first is not None else 0.0
         say(f"published {sum(counts.values())} messages in {wall_last - wall_first:.2f} s (bag span {span:.2f} s)")
-        return {"counts": counts, "matched": matched, "publish_wall_s": wall_last - wall_first, "span_s": span}
+        return {
+            "counts": counts,
+            "matched": matched,
+            "publish_wall_s": wall_last - wall_first,
+            "span_s": span,
+        }
     finally:
         if node is not None:
             node.destroy_node()
@@ -152,14 +170,41 @@ def add_replay_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("bag", type=Path, help="bag folder (e.g. runs/<run>/bag)")
     pace = p.add_mutually_exclusive_group()
     pace.add_argument("--rate", type=_positive, default=1.0, help="K x the recorded pace (default 1)")
-    pace.add_argument("--asap", action="store_true", help="as fast as possible (lossless for reliable keep-all readers)")
-    p.add_argument("--topics", nargs="+", metavar="TOPIC", help="replay only these topics (default: all in the bag)")
-    p.add_argument("--domain-id", type=_domain_id, help="ROS_DOMAIN_ID to publish on (default: $ROS_DOMAIN_ID or 0)")
-    p.add_argument("--wait", type=_seconds, default=10.0, metavar="S",
-                   help="wait up to S s for a subscriber on a requested topic before starting (default 10; 0: don't wait)")
-    p.add_argument("--delay", type=_seconds, default=0.5, metavar="S",
-                   help="then wait S s more so the consumer's other subscriptions match (default 0.5)")
-    p.add_argument("--wait-all", action="store_true", help="wait for a subscriber on every requested topic")
+    pace.add_argument(
+        "--asap",
+        action="store_true",
+        help="as fast as possible (lossless for reliable keep-all readers)",
+    )
+    p.add_argument(
+        "--topics",
+        nargs="+",
+        metavar="TOPIC",
+        help="replay only these topics (default: all in the bag)",
+    )
+    p.add_argument(
+        "--domain-id",
+        type=_domain_id,
+        help="ROS_DOMAIN_ID to publish on (default: $ROS_DOMAIN_ID or 0)",
+    )
+    p.add_argument(
+        "--wait",
+        type=_seconds,
+        default=10.0,
+        metavar="S",
+        help="wait up to S s for a subscriber on a requested topic before starting (default 10; 0: don't wait)",
+    )
+    p.add_argument(
+        "--delay",
+        type=_seconds,
+        default=0.5,
+        metavar="S",
+        help="then wait S s more so the consumer's other subscriptions match (default 0.5)",
+    )
+    p.add_argument(
+        "--wait-all",
+        action="store_true",
+        help="wait for a subscriber on every requested topic",
+    )
     p.add_argument("--json", action="store_true", help="print the statistics as one JSON line")
 
 
@@ -167,8 +212,15 @@ def cmd_replay(args: argparse.Namespace) -> int:
     from skijump.cli import _default_domain
 
     domain = args.domain_id if args.domain_id is not None else _default_domain()
-    stats = replay(args.bag, None if args.asap else args.rate, args.topics, domain, args.wait, args.delay,
-                   args.wait_all)
+    stats = replay(
+        args.bag,
+        None if args.asap else args.rate,
+        args.topics,
+        domain,
+        args.wait,
+        args.delay,
+        args.wait_all,
+    )
     if args.json:
         print(json.dumps(stats), flush=True)
     return 0
