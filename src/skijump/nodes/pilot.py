@@ -1,39 +1,59 @@
-"""Automatic pilot node: the pilot model's stick and throttle (``/pilot/input``), steps 0..N-1.
+"""Pilot node: the stick and throttle of step k (``/pilot/input``), steps 0..N-1.
 
-Input of step k: the aircraft state of step k. Thin adapter over
-:class:`skijump.sim.steppers.PilotStepper` (the paper's Table 1 pilot).
+Input of step k: the aircraft state of step k. With ``source: automatic`` (the default) a thin
+adapter over :class:`skijump.sim.steppers.PilotStepper` (the paper's Table 1 pilot). With
+``source: human`` it publishes, at every step, the latest input from the pilot console
+(``/pilot/console``, see ``./skijump console pilot``) held by :class:`skijump.sim.human.HeldPilotInput`
+(the scenario's initial controls before any arrives), with source HUMAN and ``received`` = the wall
+time that input reached this node. It never waits for the console.
 """
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 from skijump_interfaces.msg import AircraftState, PilotInput
 
 from skijump.nodes import topics
-from skijump.nodes.convert import aircraft_from_msg, pilot_to_msg
+from skijump.nodes.convert import aircraft_from_msg, pilot_to_msg, time_msg
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import run_node
 from skijump.params import Config
+from skijump.sim.human import HeldPilotInput, node_source
 from skijump.sim.steppers import PilotStepper
 
 
 class PilotNode(LockstepNode):
     def __init__(self, name: str, scenario: Config) -> None:
         super().__init__(name, scenario)
-        self.stepper = PilotStepper(scenario)
+        self.human = node_source(scenario, name) == "human"
+        if self.human:
+            self.held = HeldPilotInput.from_config(scenario.pilot)
+            self.create_subscription(PilotInput, topics.PILOT_CONSOLE, self._on_console, topics.STATUS_QOS)
+        else:
+            self.stepper = PilotStepper(scenario)
         self.add_input("aircraft", AircraftState, topics.AIRCRAFT_STATE)
         self.pub = self.create_publisher(PilotInput, topics.PILOT_INPUT, topics.DATA_QOS)
+
+    def _on_console(self, msg: PilotInput) -> None:
+        if not self.held.offer(msg.stick_pitch, msg.stick_roll, msg.throttle, time.time_ns()):
+            self.get_logger().warning("pilot console input with a non-finite value ignored")
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         if final:
             return
         t = self.step_time(step)
-        self.pub.publish(pilot_to_msg(self.stepper.step(t, aircraft_from_msg(inputs["aircraft"], t)), step))
+        if self.human:
+            msg = pilot_to_msg(self.held.at(t), step)
+            msg.received = time_msg(self.held.received_ns)
+        else:
+            msg = pilot_to_msg(self.stepper.step(t, aircraft_from_msg(inputs["aircraft"], t)), step)
+        self.pub.publish(msg)
 
 
 def main() -> None:
-    run_node(lambda a, s: PilotNode(a.name, s), "skijump automatic pilot node")
+    run_node(lambda a, s: PilotNode(a.name, s), "skijump pilot node (automatic or human console)")
 
 
 if __name__ == "__main__":

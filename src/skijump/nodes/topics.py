@@ -28,6 +28,10 @@ LSO_STATUS = "/lso/status"
 LAUNCH_COMMAND = "/lso/launch_command"
 JOY = "/joy"
 
+# human consoles (not lockstep participants; ./skijump console pilot|lso)
+PILOT_CONSOLE = "/pilot/console"  # PilotInput from the pilot console (STATUS_QOS)
+LSO_CONSOLE = "/lso/console"  # LaunchCommand from the LSO console (COMMAND_QOS)
+
 # Lockstep control and simulation data: reliable, and transient-local so that a reader matched a
 # little after a writer's first sample still gets it (discovery is per endpoint and asynchronous).
 # One tick is outstanding at a time, so these depths are never reached in a correct run.
@@ -56,4 +60,12 @@ STATUS_QOS = QoSProfile(
     depth=1,
     reliability=ReliabilityPolicy.RELIABLE,
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+# A person's command (LSO console): reliable, latest wins, and volatile, so that a LAUNCH given in
+# one run is never replayed into the next run's LSO node by a console still running.
+COMMAND_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=1,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
 )

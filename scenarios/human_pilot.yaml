@@ -1,0 +1,44 @@
+# Human in the loop: scenarios/paper_sea_state_4.yaml with the pilot node's source set to human and the
+# clock paced at real time. Start the run, then the console in another terminal (or on another machine,
+# same ROS domain; see README "Human-in-the-loop consoles"):
+#   ./skijump run scenarios/human_pilot.yaml --domain-id 7
+#   ./skijump console pilot --domain-id 7
+# The simulation never waits for the person: the pilot node uses the latest console input at each step
+# (the pilot model's throttle and pre-pull stick until the first input).
+name: human_pilot
+description: >
+  Su-33-class ski-jump takeoff from the Varyag (55 m ramp, 12 deg), carrier at 12.86 m/s in Sea State 4,
+  launch by the LSO's safest-window policy; stick and throttle from a person at the pilot console
+  (./skijump console pilot: keyboard, or a joystick driver publishing sensor_msgs/Joy on /joy).
+seed: 1
+carrier:
+  speed_mps: 12.86        # paper section 6.1
+  model: sea
+  sea_state: 4
+deck: {}                  # Kuznetsov/Varyag defaults: 12 deg, 55 m horizontal circular ramp
+airwake: {}               # SS4 natural wind 9.77 m/s from ahead + MIL-F-8785C airwake (defaults)
+aircraft:
+  mass_kg: {value: 33000.0, unit: kg, source: "DCS Su-33 M_max (datasheet 1.1); tuned for the 6.7/8.2 s timeline", tag: DOC}
+  position: long          # DCS aft position, 189.9 m to the lip
+  engine:
+    thrust_scale: {value: 0.96, unit: "-", source: "installed/hot-deck losses, tuned for the paper's timeline", tag: EST}
+pilot:
+  throttle: 1.0           # full afterburner (Table 1)
+  pull_delay_s: 0.0       # B-/C-: pull at the ramp exit; 1.0 for B+/C+
+lso:
+  policy: safest          # bow_up (state B) / bow_down (state C) for Table 1
+
+sim:
+  dt_s: 0.01              # macro step (exchange period); the aircraft sub-steps at 1 ms inside it
+  end_time_s: 22.0        # the LSO's safest window releases at ~6.8 s; exit ~8 s later; >= 7 s of flight
+clock:
+  mode: paced             # a person is in the loop: 1x real time (a fraction, e.g. 0.5, gives more time to act)
+  rate: 1.0
+  timeout_s: 10.0
+nodes:
+  - {name: carrier, kind: carrier}
+  - {name: airwake, kind: airwake}
+  - {name: aircraft, kind: aircraft}
+  - {name: pilot, kind: pilot, source: human}    # ./skijump console pilot
+  - {name: lso, kind: lso}
+  - {name: recorder, kind: recorder}
