@@ -1,6 +1,10 @@
 """``./skijump``: the project's one command-line tool.
 
-    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network]
+    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--in-process]
+    ./skijump analyze BAG... --out DIR
+    ./skijump replay BAG [--rate K | --asap] [--topics T...]
+    ./skijump modes [--out DIR]
+    ./skijump bench lockstep | run
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
     ./skijump clock pause|resume|step N|status [--domain-id N]
@@ -12,32 +16,14 @@ code 2 for bad input, 1 for a failed run), never a traceback.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from pathlib import Path
 
 from skijump.errors import ConfigError, SkijumpError
+from skijump.tools.cliargs import default_domain, domain_id
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _domain_id(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-    if not 0 <= value <= 232:
-        raise argparse.ArgumentTypeError(f"{value} is out of range; ROS_DOMAIN_ID must be in [0, 232]")
-    return value
-
-
-def _default_domain() -> int:
-    raw = os.environ.get("ROS_DOMAIN_ID", "0") or "0"
-    try:
-        return _domain_id(raw)
-    except argparse.ArgumentTypeError as exc:
-        raise ConfigError("ROS_DOMAIN_ID", str(exc)) from None
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -45,13 +31,40 @@ def cmd_run(args: argparse.Namespace) -> int:
     from skijump.tools.launcher import Launcher
 
     scenario = load_scenario(args.scenario)
-    out = args.out or ROOT / "runs" / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}"
-    domain = args.domain_id if args.domain_id is not None else _default_domain()
-    only = [n for n in args.only.split(",") if n] if args.only else None
-    launcher = Launcher(args.scenario.resolve(), scenario, out.resolve(), domain, only, args.network)
-    code = launcher.run()
-    launcher.say(f"outputs in {out}")
-    return code
+    out = (args.out or ROOT / "runs" / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}").resolve()
+    if (out / "bag").exists():
+        raise ConfigError("--out", f"{out} already holds a run (bag/); choose another directory")
+    has_recorder = any(n.kind == "recorder" for n in scenario.nodes)
+    if args.in_process:
+        from skijump.tools.inprocess import run_in_process
+
+        storage = next((n.storage for n in scenario.nodes if n.kind == "recorder"), "mcap")
+        print(f"[launch] running {scenario.name} in-process (no ROS graph)", flush=True)
+        result = run_in_process(scenario, out / "bag", storage)
+        print(f"[launch] in-process run: {result.t[-1]:.2f} s simulated in {result.wall_time_s:.2f} s wall", flush=True)
+    else:
+        domain = args.domain_id if args.domain_id is not None else default_domain()
+        only = [n for n in args.only.split(",") if n] if args.only else None
+        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network)
+        launcher.run()
+        has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
+    if has_recorder or args.in_process:
+        from skijump.tools.analysis import analyze
+
+        rows = analyze([out / "bag"], out)
+        print(f"[launch] figures in {out / 'figures'}, summary in {out / 'summary.md'}", flush=True)
+        for row in rows:
+            print("[launch] " + ", ".join(f"{k}={_fmt(row.get(k))}" for k in SUMMARY_PREVIEW), flush=True)
+    print(f"[launch] outputs in {out}", flush=True)
+    return 0
+
+
+SUMMARY_PREVIEW = ("release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "exit_speed_deck_mps",
+                   "exit_airspeed_mps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m")  # fmt: skip
+
+
+def _fmt(v: object) -> str:
+    return f"{v:.3f}" if isinstance(v, float) else str(v)
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -63,6 +76,10 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
+    if args.what == "run":
+        from skijump.tools import bench_run
+
+        return bench_run.main(args, args.domain_id if args.domain_id is not None else default_domain())
     from skijump.tools import bench_lockstep
 
     return bench_lockstep.main(args)
@@ -72,7 +89,7 @@ def cmd_clock(args: argparse.Namespace) -> int:
     from skijump.tools import clockctl
 
     if args.domain_id is None:
-        args.domain_id = _default_domain()
+        args.domain_id = default_domain()
     if args.action == "step" and (args.n is None or args.n < 1):
         raise ConfigError("n", "step needs a number of steps N >= 1")
     return clockctl.main(args)
@@ -85,10 +102,25 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run a scenario: every node in its own process, in lockstep")
     run.add_argument("scenario", type=Path, help="scenario YAML file (e.g. scenarios/paper_sea_state_4.yaml)")
     run.add_argument("--out", type=Path, help="output directory (default runs/<name>-<time>)")
-    run.add_argument("--domain-id", type=_domain_id, help="ROS_DOMAIN_ID for every node (default: $ROS_DOMAIN_ID or 0)")
+    run.add_argument("--domain-id", type=domain_id, help="ROS_DOMAIN_ID for every node (default: $ROS_DOMAIN_ID or 0)")
     run.add_argument("--only", metavar="NAMES", help="comma-separated subset of nodes to start here (e.g. clock,carrier)")
     run.add_argument("--network", action="store_true", help="discover peers on the network, not only on this host")
+    run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
+
+    from skijump.tools import analysis, modes, replay
+
+    an = sub.add_parser("analyze", help="the paper's figures and a summary table from one or more bags")
+    analysis.add_analyze_arguments(an)
+    an.set_defaults(func=analysis.cmd_analyze)
+
+    rp = sub.add_parser("replay", help="republish a bag's topics on ROS 2 with /clock")
+    replay.add_replay_arguments(rp)
+    rp.set_defaults(func=replay.cmd_replay)
+
+    md = sub.add_parser("modes", help="run and compare Table 1's control modes B-, B+, C-, C+ (in-process)")
+    modes.add_modes_arguments(md)
+    md.set_defaults(func=modes.cmd_modes)
 
     check = sub.add_parser("check", help="validate a scenario file and exit")
     check.add_argument("scenario", type=Path)
@@ -97,15 +129,19 @@ def build_parser() -> argparse.ArgumentParser:
     clock = sub.add_parser("clock", help="control a running lockstep clock: pause, resume, step N, status")
     clock.add_argument("action", choices=["pause", "resume", "step", "status"])
     clock.add_argument("n", nargs="?", type=int, help="for step: how many steps to run before pausing again")
-    clock.add_argument("--domain-id", type=_domain_id, help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")
+    clock.add_argument("--domain-id", type=domain_id, help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")
     clock.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the clock (default 10)")
     clock.set_defaults(func=cmd_clock)
 
     bench = sub.add_parser("bench", help="benchmarks that print figures")
-    bench.add_argument("what", choices=["lockstep"], help="lockstep: steps/s with 1, 2, 4 participants vs an rclpy ping-pong")
+    bench.add_argument("what", choices=["lockstep", "run"],
+                       help="lockstep: steps/s with 1, 2, 4 participants vs an rclpy ping-pong; "
+                       "run: the default scenario's real-time factor distributed and in-process")
+    bench.add_argument("scenario", nargs="?", type=Path, default=ROOT / "scenarios" / "paper_sea_state_4.yaml",
+                       help="for run: the scenario (default scenarios/paper_sea_state_4.yaml)")
     bench.add_argument("--steps", type=int, default=3000, help="lockstep steps per measurement (default 3000)")
     bench.add_argument("--seconds", type=float, default=3.0, help="ping-pong measurement time (default 3 s)")
-    bench.add_argument("--domain-id", type=_domain_id, default=None, help="ROS_DOMAIN_ID to use (default: $ROS_DOMAIN_ID or 0)")
+    bench.add_argument("--domain-id", type=domain_id, default=None, help="ROS_DOMAIN_ID to use (default: $ROS_DOMAIN_ID or 0)")
     bench.set_defaults(func=cmd_bench)
     return p
 

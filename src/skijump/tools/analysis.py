@@ -3,7 +3,8 @@
 ``analyze(bags, out)`` reads each bag (:func:`skijump.tools.bag.open_bag`), rebuilds the run's time
 histories from the recorded topics and its events from ``/aircraft/events``, and writes
 
-- ``out/figures/<run>/fig05_carrier_pitch.png`` ... ``fig13_tyre_compressions.png`` (Figs. 5-13 of
+- ``out/figures/fig05_carrier_pitch.png`` ... ``fig13_tyre_compressions.png`` for one run, or
+  ``out/figures/<run>/fig05...`` for each of several (Figs. 5-13 of
   Wang, Wang & Qu 2013, :mod:`skijump.tools.figures`), and with several bags
   ``out/figures/compare/fig14_trajectories.png`` ... ``fig18_flight_path.png`` (Figs. 14-18);
 - ``out/summary.csv`` (full precision) and ``out/summary.md`` (rounded), one row per run.
@@ -339,13 +340,9 @@ def analyze(bags: list[Path], out: Path, labels: list[str] | None = None, figure
     out.mkdir(parents=True, exist_ok=True)
     if figures:
         for name, (s, H, ev, _) in zip(names, runs, strict=True):
-            figs.plot_run(
-                H,
-                ev,
-                name,
-                out / "figures" / safe_name(name),
-                lip=lip_height(H, _deck(s)),
-            )
+            # one run: out/figures/*.png (the run command's output contract); several: one folder each
+            where = out / "figures" if len(runs) == 1 else out / "figures" / safe_name(name)
+            figs.plot_run(H, ev, name, where, lip=lip_height(H, _deck(s)))
         if len(runs) > 1:
             figs.plot_comparison(
                 [(name, H, ev) for name, (_, H, ev, _) in zip(names, runs, strict=True)],

@@ -165,7 +165,7 @@ def _seconds(text: str) -> float:
 
 
 def add_replay_arguments(p: argparse.ArgumentParser) -> None:
-    from skijump.cli import _domain_id
+    from skijump.tools.cliargs import domain_id
 
     p.add_argument("bag", type=Path, help="bag folder (e.g. runs/<run>/bag)")
     pace = p.add_mutually_exclusive_group()
@@ -183,7 +183,7 @@ def add_replay_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--domain-id",
-        type=_domain_id,
+        type=domain_id,
         help="ROS_DOMAIN_ID to publish on (default: $ROS_DOMAIN_ID or 0)",
     )
     p.add_argument(
@@ -209,9 +209,9 @@ def add_replay_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    from skijump.cli import _default_domain
+    from skijump.tools.cliargs import default_domain
 
-    domain = args.domain_id if args.domain_id is not None else _default_domain()
+    domain = args.domain_id if args.domain_id is not None else default_domain()
     stats = replay(
         args.bag,
         None if args.asap else args.rate,
