@@ -36,7 +36,9 @@ def _pingpong(seconds: float, env: dict[str, str]) -> float:
     return float(re.search(r"round_trips_per_s=([0-9.]+)", out.stdout).group(1))  # type: ignore[union-attr]
 
 
-class _Capture:
+class Capture:
+    """A text stream that keeps what the launcher prints (to read the clock's report)."""
+
     def __init__(self) -> None:
         self.lines: list[str] = []
 
@@ -55,7 +57,7 @@ def _lockstep(n: int, steps: int, domain: int, tmp: Path) -> float:
     }
     path = tmp / f"bench_{n}.yaml"
     path.write_text(yaml.safe_dump(doc))
-    cap = _Capture()
+    cap = Capture()
     Launcher(path, validate_scenario(doc), tmp / f"out_{n}", domain, stream=cap).run()  # type: ignore[arg-type]
     text = "".join(cap.lines)
     m = re.search(r"run complete: (\d+) steps, sim [0-9.]+ s, wall ([0-9.]+) s", text)

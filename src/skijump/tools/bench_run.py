@@ -16,19 +16,9 @@ from pathlib import Path
 
 from skijump.sim.scenario import load_scenario
 from skijump.tools.bag import open_bag
+from skijump.tools.bench_lockstep import Capture
 from skijump.tools.inprocess import run_in_process
 from skijump.tools.launcher import Launcher
-
-
-class _Tee:
-    def __init__(self) -> None:
-        self.lines: list[str] = []
-
-    def write(self, text: str) -> None:
-        self.lines.append(text)
-
-    def flush(self) -> None:
-        pass
 
 
 def main(args: argparse.Namespace, domain: int) -> int:
@@ -42,7 +32,7 @@ def main(args: argparse.Namespace, domain: int) -> int:
         sim_s = float(result.t[-1])
         print(f"in_process_wall_s={inproc_wall:.2f}  in_process_rtf={sim_s / inproc_wall:.2f}")
 
-        tee = _Tee()
+        tee = Capture()
         Launcher(path, scenario, Path(tmp) / "dist", domain, stream=tee).run()  # type: ignore[arg-type]
         text = "".join(tee.lines)
         m = re.search(r"run complete: (\d+) steps, sim ([0-9.]+) s, wall ([0-9.]+) s", text)
