@@ -19,7 +19,8 @@ from types import SimpleNamespace
 import numpy as np
 
 from skijump.models import aircraft, airwake, carrier_motion, deck, lso, pilot
-from skijump.models.states import GEAR_NAMES, PHASES, Event, LsoStatus
+from skijump.models.states import Event, LsoStatus
+from skijump.sim.histories import Histories
 from skijump.sim.lockstep import dt_to_ns, step_count
 from skijump.sim.schedule import StepOutputs, schedule
 from skijump.sim.steppers import AircraftStepper, AirwakeStepper, CarrierStepper, LsoStepper, PilotStepper
@@ -102,61 +103,21 @@ def run(scenario, end_time: float | None = None, dt: float | None = None,
     lso_s = LsoStepper(scenario)
     aircraft_s = AircraftStepper(scenario)
     n_steps = step_count(end, dt_to_ns(dt))
-    names = ["t", "phase", "carrier_pitch", "carrier_roll", "carrier_heave", "x_S", "x_I", "height",
-             "height_above_deck", "speed_deck", "speed_I", "airspeed", "alpha", "pitch", "pitch_deck",
-             "flight_path", "load_factor", "stick_pitch", "throttle", "wind_u_I", "wind_w_I"]
-    for g in GEAR_NAMES:
-        names += [f"stroke_{g}", f"tyre_{g}", f"normal_{g}", f"strut_{g}"]
-    H = {k: np.full(n_steps + 1, np.nan) for k in names}
+    hist = Histories(n_steps + 1)
     events: list[Event] = []
+    last_inputs: list = [None, None]  # pilot input and wind last used (recorded at the final step)
 
-    def record(k: int, ac, gear, carrier, pil, wind) -> None:
-        H["t"][k] = ac.t
-        H["phase"][k] = PHASES.index(ac.phase)
-        if carrier is not None:
-            H["carrier_pitch"][k] = carrier.euler[1]
-            H["carrier_roll"][k] = carrier.euler[0]
-            H["carrier_heave"][k] = -carrier.position_I[2]
-        H["x_S"][k] = ac.position_S[0]
-        H["x_I"][k] = ac.position_I[0]
-        H["height"][k] = ac.height_above_sea
-        H["height_above_deck"][k] = ac.height_above_deck
-        H["speed_deck"][k] = float(np.linalg.norm(ac.velocity_S))
-        H["speed_I"][k] = float(np.linalg.norm(ac.velocity_I))
-        H["airspeed"][k] = ac.airspeed
-        H["alpha"][k] = ac.alpha
-        H["pitch"][k] = ac.euler_I[1]
-        H["pitch_deck"][k] = ac.euler_S[1]
-        H["flight_path"][k] = ac.flight_path
-        H["load_factor"][k] = ac.load_factor
-        if pil is not None:
-            H["stick_pitch"][k] = pil.stick_pitch
-            H["throttle"][k] = pil.throttle
-        if wind is not None:
-            H["wind_u_I"][k] = wind.total_I[0]
-            H["wind_w_I"][k] = wind.total_I[2]
-        for g, leg in zip(GEAR_NAMES, gear.legs, strict=True):
-            H[f"stroke_{g}"][k] = leg.stroke
-            H[f"tyre_{g}"][k] = leg.tyre_deflection
-            H[f"normal_{g}"][k] = leg.normal_force
-            H[f"strut_{g}"][k] = leg.strut_force
+    status: list = [None]
 
     def observe(k: int, out: StepOutputs) -> None:
-        if out.wind is not None:  # a computing step: the aircraft state of step k and its inputs
-            record(k, out.aircraft, out.gear, out.carrier, out.pilot, out.wind)
-        else:  # the final step: the state reached, with the last inputs
-            record(k, out.aircraft, out.gear, out.carrier, pil_last[0], wind_last[0])
-        pil_last[0], wind_last[0] = out.pilot or pil_last[0], out.wind or wind_last[0]
+        if out.wind is not None:  # a computing step (the final one has no inputs: keep the last)
+            last_inputs[:] = [out.pilot, out.wind]
+            status[0] = out.lso_status
+        hist.record(k, out.aircraft.t, out.aircraft, out.gear, out.carrier, *last_inputs)
         events.extend(out.events)
-        statuses[0] = out.lso_status or statuses[0]
         if observer is not None:
             observer(k, out)
 
-    pil_last: list = [None]
-    wind_last: list = [None]
-    statuses: list = [None]
     last = schedule(dt, n_steps, observe, (carrier_s, airwake_s, pilot_s, lso_s, aircraft_s))
-    status = statuses[0]
     events.sort(key=lambda e: e.t)
-    hist = {k: v[: last + 1] for k, v in H.items()}
-    return RunResult(hist, events, status, time.perf_counter() - wall0, dt)
+    return RunResult(hist.first(last + 1), events, status[0], time.perf_counter() - wall0, dt)

@@ -58,6 +58,8 @@ import yaml
 from skijump.errors import BagError, ConfigError
 from skijump.models.frames import euler_to_matrix
 from skijump.models.states import GEAR_NAMES, Event
+from skijump.nodes.convert import aircraft_from_msg, carrier_from_msg, gear_from_msg, pilot_from_msg, wind_from_msg
+from skijump.sim.histories import Histories
 from skijump.tools.bag import Bag, open_bag
 
 NS_PER_S = 1_000_000_000
@@ -122,72 +124,17 @@ def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
             raise BagError(
                 f"bag {bag.path}: {name} misses step(s) {missing[:5]}{' ...' if len(missing) > 5 else ''} of 0..{n}"
             )
-    H = {k: np.full(n + 1, np.nan) for k in _history_names()}
+    hist = Histories(n + 1)
     last_w = last_p = None
     for k in range(n + 1):
-        a, c, g = ac[k], deck[k], gear[k]
-        w, p = (
-            wind.get(k, last_w),
-            pil.get(k, last_p),
-        )  # the final step holds the last inputs, as the runner does
-        last_w, last_p = w, p
-        H["t"][k] = _ns(a) / NS_PER_S
-        H["phase"][k] = a.phase
-        H["carrier_pitch"][k] = c.euler.y
-        H["carrier_roll"][k] = c.euler.x
-        H["carrier_heave"][k] = -c.position.z
-        H["carrier_pitch_rate"][k] = c.euler_rate.y
-        H["x_S"][k] = a.position_carrier.x
-        H["x_I"][k] = a.position_inertial.x
-        H["height"][k] = a.height_above_sea
-        H["height_above_deck"][k] = a.height_above_deck
-        H["speed_deck"][k] = float(np.linalg.norm(_vec(a.velocity_carrier)))
-        H["speed_I"][k] = float(np.linalg.norm(_vec(a.velocity_inertial)))
-        H["airspeed"][k] = a.airspeed
-        H["alpha"][k] = a.alpha
-        H["pitch"][k] = a.euler_inertial.y
-        H["pitch_deck"][k] = a.euler_carrier.y
-        H["flight_path"][k] = a.flight_path
-        H["load_factor"][k] = a.load_factor
-        if p is not None:
-            H["stick_pitch"][k] = p.stick_pitch
-            H["throttle"][k] = p.throttle
-        if w is not None:
-            H["wind_u_I"][k] = w.total.x
-            H["wind_w_I"][k] = w.total.z
-        for name, leg in zip(GEAR_NAMES, g.legs, strict=True):
-            H[f"stroke_{name}"][k] = leg.stroke
-            H[f"tyre_{name}"][k] = leg.tyre_deflection
-            H[f"normal_{name}"][k] = leg.normal_force
-            H[f"strut_{name}"][k] = leg.strut_force
+        t = _ns(ac[k]) / NS_PER_S
+        w, p = wind.get(k), pil.get(k)  # absent at the final step: the last inputs, as the runner records
+        last_w = wind_from_msg(w, t) if w is not None else last_w
+        last_p = pilot_from_msg(p, t) if p is not None else last_p
+        hist.record(k, t, aircraft_from_msg(ac[k], t), gear_from_msg(gear[k], t), carrier_from_msg(deck[k], t),
+                    last_p, last_w)  # fmt: skip
     events.sort(key=lambda e: e.t)
-    return H, events
-
-
-def _vec(v: Any) -> np.ndarray:
-    return np.array([v.x, v.y, v.z])
-
-
-def _history_names() -> list[str]:
-    names = ["t", "phase", "carrier_pitch", "carrier_roll", "carrier_heave", "carrier_pitch_rate", "x_S", "x_I",
-             "height", "height_above_deck", "speed_deck", "speed_I", "airspeed", "alpha", "pitch", "pitch_deck",
-             "flight_path", "load_factor", "stick_pitch", "throttle", "wind_u_I", "wind_w_I"]  # fmt: skip
-    for g in GEAR_NAMES:
-        names += [f"stroke_{g}", f"tyre_{g}", f"normal_{g}", f"strut_{g}"]
-    return names
-
-
-def histories_from_result(result: Any, scenario: Any) -> dict[str, np.ndarray]:
-    """``result.histories`` plus ``carrier_pitch_rate`` (rad/s), which the runner does not keep: the
-    carrier motion is a pure function of time, evaluated here at the run's t_k = k dt exactly as the
-    schedule (and so the bag's ``/carrier/deck_state``) evaluated it."""
-    from skijump.sim.steppers import CarrierStepper
-
-    H = dict(result.histories)
-    if "carrier_pitch_rate" not in H:
-        carrier, dt = CarrierStepper(scenario), float(result.dt)
-        H["carrier_pitch_rate"] = np.array([carrier.step(k * dt).euler_rate[1] for k in range(len(H["t"]))])
-    return H
+    return hist.H, events
 
 
 # -- the summary (one implementation) --------------------------------------------------------------------
@@ -287,7 +234,7 @@ def _extreme(t: np.ndarray, y: np.ndarray, t_exit: float, arg) -> tuple[float, f
 def summary_from_result(result: Any, scenario: Any, run: str | None = None) -> dict[str, Any]:
     """The summary row of an in-process run (:class:`skijump.sim.runner.RunResult`) of ``scenario``."""
     name = run if run is not None else str(getattr(scenario, "name", "run"))
-    return summarize(histories_from_result(result, scenario), result.events, scenario, name)
+    return summarize(dict(result.histories), result.events, scenario, name)
 
 
 # -- bags -> files ------------------------------------------------------------------------------------------
