@@ -5,8 +5,10 @@ of step k (``/clock``, the tick, the deck state, wind, aircraft and gear states,
 state announces, pilot input, launch command and LSO status), then writes them in a fixed order
 with their sim times as log times, so the bag is complete and the same run after run. The bag is
 closed at the normal end (metadata ``skijump.complete: "true"``), and on Ctrl-C, SIGTERM or a
-failed run (``"false"``, with the reason), holding every step completed until then.
-See :mod:`skijump.tools.bag` for the format.
+failed run (``"false"``, with the reason), holding every step completed until then. Every
+``FLUSH_STEPS`` steps the pending MCAP chunk goes to the file, so a SIGKILLed recorder (which
+cannot close its bag) loses only the steps since; the launcher recovers such a bag
+(:func:`skijump.tools.bag.recover_bag`). See :mod:`skijump.tools.bag` for the format.
 """
 
 from __future__ import annotations
@@ -37,6 +39,9 @@ from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, dt_to_ns
 from skijump.sim.scenario import scenario_text
 from skijump.tools.bag import RECORDED_TOPICS, BagWriter, typestore
+
+# steps between chunk flushes: at 10 ms steps 0.1 s of sim time (~20 kB), per-chunk overhead ~2 %
+FLUSH_STEPS = 10
 
 # name, topic, type, awaited at the final tick; in the order written for each step
 STREAMS = (
@@ -108,6 +113,8 @@ class RecorderNode(LockstepNode):
             write(topics.EVENTS, stamp_ns(ev), ev)
         if final:
             self.bag.close(True, "done")
+        elif step % FLUSH_STEPS == FLUSH_STEPS - 1:
+            self.bag.flush()
 
     def on_close(self, reason: str) -> None:
         self.bag.close(reason == "done", reason)

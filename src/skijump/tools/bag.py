@@ -9,6 +9,14 @@ scenario, YAML), ``skijump.complete`` ("true" only when the run ended normally) 
 ``skijump.end_reason``; ``scenario.yaml`` is also written beside the storage file.
 
 Log times are sim times (ns): the same scenario and seed give the same bag contents run after run.
+
+A bag whose writer never closed it (its recorder was SIGKILLed) has no ``metadata.yaml`` and an MCAP
+file without its summary; :func:`open_bag` refuses it with a :class:`~skijump.errors.BagError` that
+says so, and :func:`recover_bag` (called by the launcher when its recorder dies, or
+``python -m skijump.tools.bag recover BAG``) rewrites it from every complete record, marked
+incomplete. The writer fills MCAP chunks of up to 1 MiB before writing them out; the recorder
+ends a chunk every few steps (:meth:`BagWriter.flush`), so a killed recorder loses only the
+last few steps it wrote.
 """
 
 from __future__ import annotations
@@ -94,6 +102,18 @@ class BagWriter:
         self._writer.write(conn, time_ns, typestore().serialize_cdr(msg, conn.msgtype))
         self.counts[topic] += 1
 
+    def flush(self) -> None:
+        """End the pending MCAP chunk and hand the file's buffer to the OS, so that everything
+        written so far survives the writer's process being killed (see :func:`recover_bag`).
+        Message contents and order are unaffected; only the chunk layout changes. No-op for sqlite3."""
+        storage = getattr(self._writer, "storage", None)
+        chunk = getattr(storage, "chunk", None)
+        if storage is None or chunk is None or not hasattr(storage, "close_chunk"):
+            return
+        if chunk.bio.tell():
+            storage.close_chunk()
+        storage.bio.flush()
+
     def close(self, complete: bool, reason: str) -> None:
         if self._closed:
             return
@@ -157,6 +177,13 @@ def open_bag(path: Path) -> Bag:
         raise BagError(f"no bag at {path}")
     if path.is_file():
         path = path.parent
+    if not (path / "metadata.yaml").exists():
+        if any(path.glob("*.mcap")) or any(path.glob("*.db3")):
+            raise BagError(
+                f"bag {path} was never closed (no metadata.yaml: its recorder was killed?); "
+                f"recover what it holds with: python -m skijump.tools.bag recover {path}"
+            )
+        raise BagError(f"{path} is not a rosbag2 bag (no metadata.yaml)")
     try:
         with Reader(path) as reader:
             topics = {c.topic: c.msgtype for c in reader.connections}
@@ -170,3 +197,74 @@ def open_bag(path: Path) -> Bag:
         side = path / "scenario.yaml"
         scenario = side.read_text(encoding="utf-8") if side.exists() else ""
     return Bag(path, scenario, custom.get("skijump.complete") == "true", custom.get("skijump.end_reason", ""), topics, counts)
+
+
+def recover_bag(path: Path, reason: str) -> int:
+    """Rewrite an MCAP bag its writer never closed (no ``metadata.yaml``) from every complete record
+    of its file, as a regular bag marked incomplete (``skijump.complete`` "false", ``end_reason``
+    ``reason``); returns the number of messages recovered. Raises BagError if there is nothing to
+    recover from (not an MCAP bag, no readable header, or the bag is closed already)."""
+    import shutil
+
+    from mcap.records import Channel, Message
+    from mcap.stream_reader import StreamReader
+
+    path = Path(path)
+    if (path / "metadata.yaml").exists():
+        raise BagError(f"bag {path} was closed normally; nothing to recover")
+    files = sorted(path.glob("*.mcap"))
+    if len(files) != 1:
+        raise BagError(f"{path} holds {len(files)} MCAP files; can recover exactly one (sqlite3 bags are not recovered)")
+    side = path / "scenario.yaml"
+    scenario = side.read_text(encoding="utf-8") if side.exists() else ""
+    topics: dict[int, str] = {}
+    messages: list[tuple[str, int, bytes]] = []
+    try:
+        with files[0].open("rb") as f:
+            for rec in StreamReader(f, skip_magic=False).records:
+                if isinstance(rec, Channel):
+                    topics[rec.id] = rec.topic
+                elif isinstance(rec, Message) and topics.get(rec.channel_id) in RECORDED_TOPICS:
+                    messages.append((topics[rec.channel_id], rec.log_time, bytes(rec.data)))
+    except Exception as exc:  # the truncated tail (any parse error ends the usable part)
+        if not topics and not messages:
+            raise BagError(f"{files[0]} holds no readable MCAP records: {exc}") from None
+    # written beside, under the same folder name (metadata.yaml names the storage file after it)
+    work = path.parent / f".{path.name}.recovering"
+    if work.exists():
+        shutil.rmtree(work)
+    with_topics = {t: RECORDED_TOPICS[t] for t in topics.values() if t in RECORDED_TOPICS} or RECORDED_TOPICS
+    writer = BagWriter(work / path.name, scenario, "mcap", with_topics)
+    try:
+        for topic, t, data in messages:
+            writer.write(topic, t, data)
+    finally:
+        last = f" (last log time {messages[-1][1] / 1e9:.3f} s)" if messages else ""
+        writer.close(False, f"{reason}: {len(messages)} message(s) recovered{last}")
+    files[0].unlink()
+    for item in (work / path.name).iterdir():
+        item.replace(path / item.name)
+    shutil.rmtree(work)
+    return len(messages)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m skijump.tools.bag recover BAG``: recover a bag its recorder left open."""
+    import argparse
+    import sys
+
+    p = argparse.ArgumentParser(prog="python -m skijump.tools.bag", description=main.__doc__)
+    p.add_argument("action", choices=["recover"])
+    p.add_argument("bag", type=Path)
+    args = p.parse_args(argv)
+    try:
+        n = recover_bag(args.bag, "bag recovered after the recorder died")
+    except BagError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    print(f"{args.bag}: recovered {n} message(s); marked incomplete")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -4,13 +4,19 @@ What it does:
 - starts the lockstep clock and every node of the scenario's ``nodes`` list (or a subset, so that
   the others can run on another machine), each as ``python -m <module> --scenario ... --name ...``
   in its own process group, with ``ROS_DOMAIN_ID`` set and discovery limited to the local host
-  unless the network is asked for;
+  unless the network is asked for (``network``: the whole subnet; ``peers``: ``ROS_STATIC_PEERS``);
+  network runs use the Fast DDS profile ``setup/fastdds_network.xml`` (UDP only, 20 ms
+  heartbeats: see docs/multihost.md) unless ``FASTRTPS_DEFAULT_PROFILES_FILE`` is already set;
+- ties every node to its life: a node gets SIGTERM when the launcher dies, even by SIGKILL (Linux
+  parent-death signal), so no stale node of a crashed launcher lingers into the next run;
 - prefixes every line a node prints with ``[name]``;
 - waits for the clock: the clock starts the run only when every participant has registered, and
   reports progress (sim time, real-time factor);
 - ends cleanly: on Ctrl-C or SIGTERM it interrupts every node (SIGINT, then SIGTERM, then SIGKILL
   after grace periods) and exits 130 / 143; when any node dies it stops the rest and exits 1 with a
-  message naming the node.
+  message naming the node. A recorder that died without closing its bag (SIGKILL) leaves a
+  truncated MCAP file: the launcher recovers it (:func:`skijump.tools.bag.recover_bag`), marked
+  incomplete with the reason.
 """
 
 from __future__ import annotations
@@ -26,13 +32,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO
 
-from skijump.errors import SkijumpError
+from skijump.errors import BagError, ConfigError, SkijumpError
 from skijump.params import Config
 from skijump.sim.scenario import NODE_KINDS
 
 CLOCK_NAME = "clock"
 CLOCK_MODULE = "skijump.nodes.clock"
 GRACE_S = 5.0  # wall time a node gets to finish after the run (or after SIGINT) before SIGTERM
+ROOT = Path(__file__).resolve().parents[3]
+NETWORK_PROFILE = ROOT / "setup" / "fastdds_network.xml"
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
 class LaunchError(SkijumpError):
@@ -56,15 +65,30 @@ class NodeProcess:
         return self.proc.poll()
 
 
-def node_env(domain_id: int, network: bool) -> dict[str, str]:
-    """Environment of every node process: the caller's, plus domain id and discovery range."""
+def node_env(domain_id: int, network: bool, peers: Sequence[str] = ()) -> dict[str, str]:
+    """Environment of every node process: the caller's, plus domain id and discovery range.
+
+    Discovery stays on this host (``LOCALHOST``) unless ``network`` (``SUBNET``: multicast on every
+    interface) or ``peers`` (``ROS_STATIC_PEERS``: unicast to those addresses, which works with
+    either range; a ``ROS_STATIC_PEERS`` the caller exported counts as ``peers``). Network runs get
+    the Fast DDS network profile unless one is already chosen."""
     env = dict(os.environ)
+    peers = tuple(peers) or static_peers()
     env["ROS_DOMAIN_ID"] = str(domain_id)
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "SUBNET" if network else "LOCALHOST"
+    if peers:
+        env["ROS_STATIC_PEERS"] = ";".join(peers)
+    if (network or peers) and not env.get("FASTRTPS_DEFAULT_PROFILES_FILE"):
+        env["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(NETWORK_PROFILE)
     env["PYTHONUNBUFFERED"] = "1"
     env.setdefault("RCUTILS_CONSOLE_OUTPUT_FORMAT", "[{severity}] {message}")
     env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
     return env
+
+
+def static_peers() -> tuple[str, ...]:
+    """The caller's ``ROS_STATIC_PEERS`` (semicolon-separated addresses), if any."""
+    return tuple(p.strip() for p in os.environ.get("ROS_STATIC_PEERS", "").split(";") if p.strip())
 
 
 def plan(scenario: Config, only: Sequence[str] | None) -> list[tuple[str, str]]:
@@ -89,12 +113,14 @@ class Launcher:
         only: Sequence[str] | None = None,
         network: bool = False,
         stream: IO[str] | None = None,
+        peers: Sequence[str] = (),
     ) -> None:
         self.scenario_path = scenario_path
         self.scenario = scenario
         self.out = out
         self.domain_id = domain_id
         self.network = network
+        self.peers = tuple(peers) or static_peers()
         self.todo = plan(scenario, only)
         self.stream = stream or sys.stdout
         self.procs: list[NodeProcess] = []
@@ -126,7 +152,7 @@ class Launcher:
         ]  # fmt: skip
         proc = subprocess.Popen(
             cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-            start_new_session=True,
+            start_new_session=True, preexec_fn=_die_with_parent,
         )  # fmt: skip
         tail: list[str] = []
         reader = threading.Thread(target=self._pump, args=(name, proc.stdout, tail), daemon=True)
@@ -167,18 +193,46 @@ class Launcher:
     def run(self) -> int:
         """Start the nodes, supervise them, return 0 on a complete run (raises LaunchError otherwise)."""
         self.out.mkdir(parents=True, exist_ok=True)
-        env = node_env(self.domain_id, self.network)
+        env = node_env(self.domain_id, self.network, self.peers)
         old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
         names = ", ".join(n for n, _ in self.todo)
-        scope = "network" if self.network else "local host"
-        self.say(f"ROS_DOMAIN_ID={self.domain_id}, discovery on the {scope}; starting {names}")
+        scope = "network (subnet)" if self.network else "local host"
+        if self.peers:
+            scope += " and static peers " + ", ".join(self.peers)
+        profile = env.get("FASTRTPS_DEFAULT_PROFILES_FILE")
+        self.say(
+            f"ROS_DOMAIN_ID={self.domain_id}, discovery on the {scope}"
+            + (f", Fast DDS profile {profile}" if profile else "")
+            + f"; starting {names}"
+        )
         try:
             for name, module in self.todo:
                 self.procs.append(self._start(name, module, env))
-            return self._supervise()
+            try:
+                return self._supervise()
+            finally:
+                self._recover_bags()
         finally:
             for s, h in old.items():
                 signal.signal(s, h)
+
+    def _recover_bags(self) -> None:
+        """A recorder that died without closing its bag (SIGKILL) left a truncated file: recover
+        every complete record of it, marked incomplete (the run has failed already)."""
+        from skijump.tools.bag import recover_bag
+
+        kinds = {n.name: n.kind for n in self.scenario.nodes}
+        for p in self.procs:
+            if kinds.get(p.name) != "recorder" or p.returncode == 0:
+                continue
+            bag = self.out / "bag"
+            if not bag.exists() or (bag / "metadata.yaml").exists():
+                continue
+            try:
+                n = recover_bag(bag, f"recorder {p.name} {self._describe_exit(p.returncode or 0)}; bag recovered")
+                self.say(f"recovered {n} message(s) of the bag the recorder {p.name} left open ({bag}), marked incomplete")
+            except BagError as exc:
+                self.say(f"could not recover the bag of recorder {p.name}: {exc}")
 
     def _supervise(self) -> int:
         clock = next((p for p in self.procs if p.name == CLOCK_NAME), None)
@@ -215,3 +269,50 @@ class Launcher:
                 self._stop_all(signal.SIGINT)
                 raise LaunchError(f"node(s) {', '.join(late)} did not exit within {GRACE_S:g} s of the end of the run")
             time.sleep(0.02)
+
+
+def _die_with_parent() -> None:
+    """In the child before exec: SIGTERM when the launcher dies (Linux; elsewhere a no-op)."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+    except (OSError, AttributeError):
+        pass
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m skijump.tools.launcher SCENARIO --out DIR [--domain-id N] [--only A,B]
+    [--network] [--peers ADDR;ADDR]``: the launcher alone (``./skijump run`` without its analysis
+    step), e.g. for the hosts of a multi-host run (docs/multihost.md) and for tests."""
+    import argparse
+
+    from skijump.sim.scenario import load_scenario
+
+    p = argparse.ArgumentParser(prog="python -m skijump.tools.launcher", description=main.__doc__)
+    p.add_argument("scenario", type=Path)
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0") or 0))
+    p.add_argument("--only", default=None, help="comma-separated subset of nodes to start here")
+    p.add_argument("--network", action="store_true", help="discovery on the subnet (multicast)")
+    p.add_argument("--peers", default="", help="semicolon-separated static peers (ROS_STATIC_PEERS)")
+    args = p.parse_args(argv)
+    try:
+        if not 0 <= args.domain_id <= 232:
+            raise LaunchError(f"--domain-id {args.domain_id} is out of range; ROS_DOMAIN_ID must be in [0, 232]", 2)
+        scenario = load_scenario(args.scenario)
+        only = [n for n in args.only.split(",") if n] if args.only else None
+        peers = [x for x in args.peers.split(";") if x.strip()]
+        launcher = Launcher(args.scenario.resolve(), scenario, args.out.resolve(), args.domain_id, only, args.network, peers=peers)
+        return launcher.run()
+    except LaunchError as exc:
+        print(f"launch: error: {exc}", file=sys.stderr)
+        return exc.code
+    except SkijumpError as exc:
+        print(f"launch: error: {exc}", file=sys.stderr)
+        return 2 if isinstance(exc, ConfigError) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
