@@ -1,0 +1,152 @@
+"""What both consoles share: the ROS node spun in a background thread, the curses screen loop,
+clean exit on q, Ctrl-C or SIGTERM, and the formatting of the common status lines."""
+
+from __future__ import annotations
+
+import curses
+import math
+import os
+import signal
+import sys
+import threading
+import time
+from collections.abc import Callable
+from typing import Any
+
+from skijump.errors import SkijumpError
+
+CLOCK_STATES = {0: "waiting for participants", 1: "running", 2: "paused", 3: "finished", 4: "FAILED"}
+PHASE_NAMES = ("holdback", "deck run", "ramp", "airborne")
+REFRESH_S = 0.05  # screen refresh and key poll period (20 Hz): smooth for a person, cheap
+DISPLAY_QOS_DEPTH = 10  # events: keep a few (they are rare and must not be missed)
+
+
+def deg(x: float) -> float:
+    return math.degrees(x)
+
+
+def sim_time(msg: Any) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def wall_msg(ns: int):  # noqa: ANN201
+    from builtin_interfaces.msg import Time
+
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def clock_line(status: Any, t_sim: float | None) -> str:
+    """Clock state, step and the sim time of the latest data (``t_sim = ... s``)."""
+    t = "t_sim =   --   s" if t_sim is None else f"t_sim = {t_sim:7.2f} s"
+    if status is None:
+        return f"clock: (no status yet)   {t}"
+    return (f"clock: {CLOCK_STATES.get(status.state, status.state)}  step {status.step}  {t}  "
+            f"real-time factor {status.real_time_factor:.2f}  {status.message}").rstrip()  # fmt: skip
+
+
+def cm_height(scenario_path: Any) -> float:
+    """Height of the carrier frame's origin S above the waterline at rest, m: the scenario's
+    ``deck.cm_height_wl_m`` (or the deck data's default without a scenario), so heave = -z_S - it."""
+    if scenario_path is not None:
+        from skijump.sim.scenario import load_scenario
+
+        return float(load_scenario(scenario_path).deck.cm_height_wl_m)
+    from skijump.models.deck import SPEC
+
+    return float(SPEC.validate({}, "deck").cm_height_wl_m)
+
+
+def deck_line(deck: Any, h_cm: float) -> str:
+    """Deck pitch (bow up +), roll, heave (up +, about the waterline at rest) and heave rate of S."""
+    if deck is None:
+        return "DECK      (no deck state yet)"
+    return (f"DECK      pitch {deg(deck.euler.y):+6.2f} deg   roll {deg(deck.euler.x):+6.2f} deg   "
+            f"heave {-deck.position.z - h_cm:+6.2f} m   heave rate {-deck.velocity.z:+5.2f} m/s")  # fmt: skip
+
+
+def link_line(what: str, publisher: Any) -> str:
+    n = publisher.get_subscription_count()
+    return f"link: {what} {'listening' if n else 'NOT listening yet (is the run started, same domain?)'} ({n})"
+
+
+class Console:
+    """A console: subclasses create their subscriptions and publishers on ``node`` in ``__init__``
+    and implement :meth:`lines` and :meth:`on_key` (False: quit)."""
+
+    title = "console"
+
+    def __init__(self, node: Any, args: Any) -> None:
+        self.node = node
+        self.args = args
+        self.lock = threading.Lock()  # ROS callbacks (executor thread) vs keys (main thread)
+        self.h_cm = cm_height(getattr(args, "scenario", None))
+
+    def lines(self) -> list[str]:
+        raise NotImplementedError
+
+    def on_key(self, key: int) -> bool:
+        raise NotImplementedError
+
+
+def run_console(name: str, make: Callable[[Any, Any], Console], args: Any) -> int:
+    """Start rclpy in the console's domain, spin in a thread, run the screen until quit."""
+    if not (sys.stdin.isatty() and sys.stdout.isatty()):
+        raise SkijumpError("a console needs a terminal (run it in a terminal, tmux or ssh -t)")
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.signals import SignalHandlerOptions
+
+    stop: list[int] = []
+
+    def on_signal(signum: int, _frame: object) -> None:
+        stop.append(signum)
+
+    rclpy.init(domain_id=args.domain_id, signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    node = rclpy.create_node(name)
+    console = make(node, args)
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, name="ros", daemon=True)
+    spinner.start()
+
+    def screen(stdscr: Any) -> None:
+        try:
+            curses.curs_set(0)
+        except curses.error:
+            pass
+        stdscr.keypad(True)
+        while not stop:
+            stdscr.timeout(int(REFRESH_S * 1000))
+            key = stdscr.getch()
+            stdscr.nodelay(True)
+            while key != -1:  # take every key typed since the last refresh
+                if not console.on_key(key):
+                    return
+                key = stdscr.getch()
+            draw(stdscr, console.lines())
+
+    os.environ.setdefault("ESCDELAY", "25")  # a lone Esc is not a key here; do not wait 1 s on it
+    try:
+        curses.wrapper(screen)
+    finally:
+        executor.shutdown(timeout_sec=1.0)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0 if not stop else 128 + stop[0]
+
+
+def draw(stdscr: Any, lines: list[str]) -> None:
+    rows, cols = stdscr.getmaxyx()
+    stdscr.erase()
+    for i, line in enumerate(lines[: max(rows - 1, 0)]):
+        try:
+            stdscr.addnstr(i, 0, line, max(cols - 1, 0))
+        except curses.error:
+            pass
+    stdscr.refresh()
+
+
+def now_ns() -> int:
+    return time.time_ns()

@@ -1,0 +1,144 @@
+"""Pilot console: stick and throttle from the keyboard or a joystick, published on ``/pilot/console``.
+
+Publishes a ``skijump_interfaces/PilotInput`` (source HUMAN, ``received`` = wall time of the key
+press or Joy message, step 0) at every change; the pilot node of a ``source: human`` scenario
+holds the latest and uses it at every step. ``sensor_msgs/Joy`` on ``/joy`` (any joystick driver,
+e.g. ``ros2 run joy joy_node``) sets the axes through :class:`skijump.sim.human.JoyMapping`; keys
+step the stick and throttle. Until the person acts the console follows the controls the simulation
+uses (``/pilot/input``), so the first key press steps from those.
+
+Shows live: airspeed, angle of attack, pitch, flight-path angle, height above the sea, load factor,
+phase, ready status, deck pitch/roll/heave, the console's controls and those in use, the last event.
+"""
+
+from __future__ import annotations
+
+import curses
+from typing import Any
+
+from skijump.consoles.base import (
+    DISPLAY_QOS_DEPTH,
+    PHASE_NAMES,
+    Console,
+    clock_line,
+    deck_line,
+    deg,
+    link_line,
+    now_ns,
+    run_console,
+    sim_time,
+    wall_msg,
+)
+from skijump.sim.human import ConsoleStick, JoyMapping
+
+KEYS = {
+    curses.KEY_UP: "pitch_down", ord("w"): "pitch_down",  # stick forward: nose down
+    curses.KEY_DOWN: "pitch_up", ord("s"): "pitch_up",  # stick aft: nose up
+    curses.KEY_LEFT: "roll_left", ord("a"): "roll_left",
+    curses.KEY_RIGHT: "roll_right", ord("d"): "roll_right",
+    ord("+"): "throttle_up", ord("="): "throttle_up",
+    ord("-"): "throttle_down", ord("_"): "throttle_down",
+    ord("c"): "centre",
+}  # fmt: skip
+HELP = ("keys: Up/w stick forward (nose down)  Down/s stick aft (nose up)  Left/a Right/d roll  "
+        "+/- throttle  c centre  q quit")  # fmt: skip
+
+
+class PilotConsole(Console):
+    title = "pilot console"
+
+    def __init__(self, node: Any, args: Any) -> None:
+        super().__init__(node, args)
+        from rclpy.qos import QoSProfile, qos_profile_sensor_data
+        from sensor_msgs.msg import Joy
+        from skijump_interfaces.msg import AircraftState, ClockStatus, DeckState, Event, PilotInput
+
+        from skijump.nodes import topics
+
+        self.PilotInput = PilotInput
+        self.mapping = JoyMapping(axis_pitch=args.axis_pitch, axis_roll=args.axis_roll, axis_throttle=args.axis_throttle,
+                                  invert_pitch=args.invert_pitch, invert_roll=args.invert_roll,
+                                  invert_throttle=args.invert_throttle, dead_zone=args.dead_zone)  # fmt: skip
+        self.stick = ConsoleStick(args.stick_step, args.throttle_step)
+        self.aircraft = self.deck = self.in_use = self.status = self.event = None
+        self.joy_count = 0
+        self.last_source = "-"
+        self.pub = node.create_publisher(PilotInput, topics.PILOT_CONSOLE, topics.STATUS_QOS)
+        sensor = qos_profile_sensor_data
+        node.create_subscription(AircraftState, topics.AIRCRAFT_STATE, self._set("aircraft"), sensor)
+        node.create_subscription(DeckState, topics.DECK_STATE, self._set("deck"), sensor)
+        node.create_subscription(PilotInput, topics.PILOT_INPUT, self._on_in_use, sensor)
+        node.create_subscription(ClockStatus, topics.STATUS, self._set("status"), topics.STATUS_QOS)
+        node.create_subscription(Event, topics.EVENTS, self._set("event"), QoSProfile(depth=DISPLAY_QOS_DEPTH))
+        node.create_subscription(Joy, topics.JOY, self._on_joy, sensor)
+
+    def _set(self, attr: str):  # noqa: ANN202
+        def store(msg: Any) -> None:
+            setattr(self, attr, msg)
+
+        return store
+
+    def _on_in_use(self, msg: Any) -> None:
+        self.in_use = msg
+        with self.lock:
+            self.stick.follow(msg.stick_pitch, msg.stick_roll, msg.throttle)
+
+    def _on_joy(self, msg: Any) -> None:
+        with self.lock:
+            self.joy_count += 1
+            self.stick.joy(self.mapping, msg.axes)
+            self._publish("joystick")
+
+    def _publish(self, source: str) -> None:
+        """Send the console's controls (called with the lock held)."""
+        p, r, th = self.stick.controls()
+        msg = self.PilotInput(step=0, stick_pitch=p, stick_roll=r, throttle=th, source=self.PilotInput.SOURCE_HUMAN,
+                              received=wall_msg(now_ns()))  # fmt: skip
+        msg.header.frame_id = "body"
+        if self.aircraft is not None:
+            msg.header.stamp = self.aircraft.header.stamp  # the sim time the person was looking at
+        self.pub.publish(msg)
+        self.last_source = source
+
+    def on_key(self, key: int) -> bool:
+        if key in (ord("q"), ord("Q")):
+            return False
+        action = KEYS.get(key)
+        if action is not None:
+            with self.lock:
+                self.stick.key(action)
+                self._publish("keyboard")
+        return True
+
+    def lines(self) -> list[str]:
+        a, u = self.aircraft, self.in_use
+        out = [f"skijump pilot console   ROS domain {self.args.domain_id}",
+               clock_line(self.status, None if a is None else sim_time(a)),
+               link_line("pilot node", self.pub) + f"   /joy messages: {self.joy_count}", ""]  # fmt: skip
+        if a is None:
+            out.append("AIRCRAFT  (no aircraft state yet)")
+        else:
+            phase = PHASE_NAMES[a.phase] if a.phase < len(PHASE_NAMES) else str(a.phase)
+            out += [
+                f"AIRCRAFT  phase {phase:9s}  ready {'yes' if a.ready else 'no '}",
+                f"  airspeed         {a.airspeed:7.1f} m/s    angle of attack {deg(a.alpha):+6.2f} deg",
+                f"  pitch            {deg(a.euler_inertial.y):+7.2f} deg    flight path     {deg(a.flight_path):+6.2f} deg",
+                f"  height above sea {a.height_above_sea:7.2f} m      load factor     {a.load_factor:6.2f}",
+            ]  # fmt: skip
+        out.append(deck_line(self.deck, self.h_cm))
+        out.append("")
+        p, r, th = self.stick.controls()
+        out.append(f"CONSOLE   stick pitch {p:+5.2f}  roll {r:+5.2f}  throttle {th:4.2f}   (last: {self.last_source})")
+        if u is None:
+            out.append("IN USE    (no pilot input seen yet)")
+        else:
+            src = "human" if u.source == u.SOURCE_HUMAN else "automatic"
+            out.append(f"IN USE    stick pitch {u.stick_pitch:+5.2f}  roll {u.stick_roll:+5.2f}  throttle {u.throttle:4.2f}   ({src})")
+        e = self.event
+        out.append("last event: -" if e is None else f"last event: {e.kind} at {sim_time(e):.2f} s {e.detail}".rstrip())
+        out += ["", HELP]
+        return out
+
+
+def main(args: Any) -> int:
+    return run_console("skijump_pilot_console", PilotConsole, args)
