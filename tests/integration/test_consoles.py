@@ -50,7 +50,7 @@ class Terminal:
     def start(self, argv: list[str], env: dict[str, str]) -> None:
         script = self.workdir / f"{self.name}.sh"
         exports = "".join(f"export {k}={shlex.quote(v)}\n" for k, v in env.items() if re.match(r"^[A-Za-z_][A-Za-z0-9_]*$", k))
-        script.write_text(f"#!/bin/bash\n{exports}{shlex.join(argv)}\necho \"console exited with $?\"\nsleep 600\n")
+        script.write_text(f'#!/bin/bash\n{exports}{shlex.join(argv)}\necho "console exited with $?"\nsleep 600\n')
         script.chmod(0o755)
         self.tmux("new-session", "-d", "-s", self.name, "-x", "150", "-y", "40", str(script))
 
@@ -123,7 +123,7 @@ def console(which: str, domain_id: int, *extra: str) -> list[str]:
     return [sys.executable, "-m", "skijump.consoles", which, "--domain-id", str(domain_id), *extra]
 
 
-def ns(t) -> int:  # noqa: ANN001
+def ns(t) -> int:
     return int(t.sec) * 1_000_000_000 + int(t.nanosec)
 
 
@@ -197,7 +197,7 @@ def test_launch_from_the_lso_console_releases_the_holdback(tmp_path: Path, domai
     assert set(phases[: k_launch + 1]) == {0} and phases[-1] != 0  # holdback until then, rolling after
     # the LSO model kept advising (re-armed while the person held), and reports the launch after it
     reasons = [bag.decode(m).reason for m in bag.messages(["/lso/status"])]
-    assert "launched" not in reasons[: k_launch + 1] and set(reasons[k_launch + 1:]) == {"launched"}
+    assert "launched" not in reasons[: k_launch + 1] and set(reasons[k_launch + 1 :]) == {"launched"}
 
 
 # -- pilot console: a key press and a Joy message move the stick, and the aircraft responds ---------------
@@ -228,7 +228,7 @@ def replay_pitch(scenario, pilots: list, commands: list) -> list[float]:
         def __init__(self, records: list, with_status: bool) -> None:
             self.records, self.with_status = records, with_status
 
-        def step(self, t: float, *_):  # noqa: ANN002, ANN201
+        def step(self, t: float, *_):
             r = self.records[round(t / dt)]
             return (r, None) if self.with_status else r
 
@@ -245,8 +245,8 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     joy = subprocess.Popen([sys.executable, "-c", JOY_DRIVER, "0.0", "0.73"], env=env_for(domain_id), text=True,
                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
     proc, log = start_run(path, tmp_path / "run", domain_id)
-    terminal.wait("the run with the pilot node listening, t_sim >= 1 s",
-                  lambda s: "pilot node listening" in s and "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)  # fmt: skip
+    started = "the run with the pilot node listening, the pre-pull stick in use, t_sim >= 1 s"
+    terminal.wait(started, lambda s: "pilot node listening" in s and "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
     t_key_wall = time.time_ns()
     terminal.keys(*["Down"] * 5, *["s"] * 5)  # ten presses of "stick aft": -0.60 -> +0.40
     screen = terminal.wait("the key input in use", lambda s: "IN USE    stick pitch +0.40" in s and "(human)" in s, proc)
@@ -256,7 +256,7 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     # a value the key presses (-0.6 ... +0.4) never gave
     assert joy.stdout.readline().strip() == "matched"  # the driver sees the console's /joy subscription
     t_joy_wall = time.time_ns()
-    out, err = joy.communicate("go\n", timeout=WAIT_S)
+    _, err = joy.communicate("go\n", timeout=WAIT_S)
     assert joy.returncode == 0, err
     terminal.wait("the joystick input in use", lambda s: "IN USE    stick pitch -0.70" in s and "/joy messages: 0" not in s, proc)
     finish_run(proc, log)
@@ -290,8 +290,8 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     no_key = replay_pitch(scenario, [dataclass_replace(p, stick_pitch=stick[0]) for p in pilots[: k_joy + 1]], commands)
     no_joy = replay_pitch(scenario, [p if k < k_joy else dataclass_replace(p, stick_pitch=stick[k_joy - 1])
                                      for k, p in enumerate(pilots)], commands)  # fmt: skip
-    d_key = [math.degrees(a - b) for a, b in zip(recorded, no_key)]  # steps 0..k_joy + 1
-    d_joy = [math.degrees(a - b) for a, b in zip(recorded, no_joy)]
+    d_key = [math.degrees(a - b) for a, b in zip(recorded, no_key, strict=False)]  # steps 0..k_joy + 1
+    d_joy = [math.degrees(a - b) for a, b in zip(recorded, no_joy, strict=True)]
     # causal: no effect before the input (the state of step k + 1 is the first the input of step k moves)
     assert d_key[: k_key + 1] == [0.0] * (k_key + 1) and d_joy[: k_joy + 1] == [0.0] * (k_joy + 1)
     # aft stick (key) -> nose up; forward stick (joystick) -> nose down; 0.01 deg = a tenth of the expected
@@ -299,7 +299,7 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     assert min(d_joy[k_joy:]) < -0.01 and sum(d_joy[k_joy:]) < 0.0
 
 
-def dataclass_replace(obj, **changes):  # noqa: ANN001, ANN201
+def dataclass_replace(obj, **changes):
     import dataclasses
 
     return dataclasses.replace(obj, **changes)

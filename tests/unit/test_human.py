@@ -3,6 +3,7 @@ model as an adviser, joystick mapping and the console's keyboard stick."""
 
 from __future__ import annotations
 
+import itertools
 import math
 from pathlib import Path
 
@@ -115,7 +116,7 @@ def test_advisory_lso_keeps_advising_after_its_first_go(paper) -> None:
     for k in range(int(40.0 / dt)):
         t = k * dt
         c, ac = carrier.step(t), _holdback(t)
-        cmd, s_auto = auto.step(t, c, ac)
+        cmd, _ = auto.step(t, c, ac)
         s = advisor.step(t, c, ac, launched=False)
         auto_go.append(cmd.action == "launch")
         advice.append(s.go)
@@ -127,7 +128,7 @@ def test_advisory_lso_keeps_advising_after_its_first_go(paper) -> None:
     assert advice[: first + 1] == [False] * first + [True]
     # afterwards it keeps following the deck: the go window closes and opens again (SS4 deck pitch
     # period ~9 s, so 40 s hold several windows)
-    edges = sum(1 for a, b in zip(advice, advice[1:]) if a and not b)
+    edges = sum(1 for a, b in itertools.pairwise(advice) if a and not b)
     assert edges >= 2
     s = advisor.step(40.0, carrier.step(40.0), _holdback(40.0), launched=True)
     assert (s.go, s.reason) == (True, "launched")
@@ -143,7 +144,7 @@ def test_joy_dead_zone_is_continuous_odd_and_keeps_full_deflection() -> None:
     xs = np.linspace(-1, 1, 41)
     ys = [m.shape(x) for x in xs]
     assert all(m.shape(-x) == -m.shape(x) for x in xs)
-    assert all(b >= a for a, b in zip(ys, ys[1:]))  # monotonic
+    assert all(b >= a for a, b in itertools.pairwise(ys))  # monotonic
     with pytest.raises(ValueError):
         JoyMapping(dead_zone=1.0)
 

@@ -3,6 +3,7 @@ clean exit on q, Ctrl-C or SIGTERM, and the formatting of the common status line
 
 from __future__ import annotations
 
+import contextlib
 import curses
 import math
 import os
@@ -29,7 +30,7 @@ def sim_time(msg: Any) -> float:
     return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
 
 
-def wall_msg(ns: int):  # noqa: ANN201
+def wall_msg(ns: int):
     from builtin_interfaces.msg import Time
 
     return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
@@ -112,10 +113,8 @@ def run_console(name: str, make: Callable[[Any, Any], Console], args: Any) -> in
     spinner.start()
 
     def screen(stdscr: Any) -> None:
-        try:
+        with contextlib.suppress(curses.error):
             curses.curs_set(0)
-        except curses.error:
-            pass
         stdscr.keypad(True)
         while not stop:
             stdscr.timeout(int(REFRESH_S * 1000))
@@ -141,10 +140,8 @@ def draw(stdscr: Any, lines: list[str]) -> None:
     rows, cols = stdscr.getmaxyx()
     stdscr.erase()
     for i, line in enumerate(lines[: max(rows - 1, 0)]):
-        try:
+        with contextlib.suppress(curses.error):  # the bottom-right cell cannot be written
             stdscr.addnstr(i, 0, line, max(cols - 1, 0))
-        except curses.error:
-            pass
     stdscr.refresh()
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 from skijump.tools.cliargs import default_domain, domain_id
 
 
-def _fraction(lo: float, hi: float, hi_open: bool):  # noqa: ANN202
+def _fraction(lo: float, hi: float, hi_open: bool):
     def parse(text: str) -> float:
         try:
             v = float(text)

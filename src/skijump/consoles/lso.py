@@ -58,7 +58,7 @@ class LsoConsole(Console):
         node.create_subscription(LaunchCommand, topics.LAUNCH_COMMAND, self._set("command"), sensor)
         node.create_subscription(ClockStatus, topics.STATUS, self._set("status"), topics.STATUS_QOS)
 
-    def _set(self, attr: str):  # noqa: ANN202
+    def _set(self, attr: str):
         def store(msg: Any) -> None:
             setattr(self, attr, msg)
 
@@ -91,13 +91,15 @@ class LsoConsole(Console):
             out += [
                 f"LSO MODEL advice {'GO   ' if s.go else 'NO-GO'}  {s.reason}",
                 f"  predicted exit at t_sim {_f(s.predicted_exit_time, '7.2f')} s: deck pitch "
-                f"{_f(deg(s.predicted_deck_pitch), '+6.2f')} deg, pitch rate {_f(deg(s.predicted_deck_pitch_rate), '+6.2f')} deg/s, "
+                f"{_f(deg(s.predicted_deck_pitch), '+6.2f')} deg, "
+                f"pitch rate {_f(deg(s.predicted_deck_pitch_rate), '+6.2f')} deg/s, "
                 f"heave rate {_f(s.predicted_heave_rate, '+5.2f')} m/s",
                 f"  wind over deck {s.wind_over_deck:5.1f} m/s",
             ]  # fmt: skip
             if math.isfinite(s.realized_exit_time):
-                out.append(f"  realized exit at t_sim {s.realized_exit_time:7.2f} s: deck pitch "
-                           f"{deg(s.realized_deck_pitch):+6.2f} deg, pitch rate {deg(s.realized_deck_pitch_rate):+6.2f} deg/s")  # fmt: skip
+                out.append(f"  realized exit at t_sim {s.realized_exit_time:7.2f} s: "
+                           f"deck pitch {deg(s.realized_deck_pitch):+6.2f} deg, "
+                           f"pitch rate {deg(s.realized_deck_pitch_rate):+6.2f} deg/s")  # fmt: skip
         if a is None:
             out.append("AIRCRAFT  (no aircraft state yet)")
         else:

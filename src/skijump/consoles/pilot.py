@@ -72,7 +72,7 @@ class PilotConsole(Console):
         node.create_subscription(Event, topics.EVENTS, self._set("event"), QoSProfile(depth=DISPLAY_QOS_DEPTH))
         node.create_subscription(Joy, topics.JOY, self._on_joy, sensor)
 
-    def _set(self, attr: str):  # noqa: ANN202
+    def _set(self, attr: str):
         def store(msg: Any) -> None:
             setattr(self, attr, msg)
 
@@ -133,7 +133,9 @@ class PilotConsole(Console):
             out.append("IN USE    (no pilot input seen yet)")
         else:
             src = "human" if u.source == u.SOURCE_HUMAN else "automatic"
-            out.append(f"IN USE    stick pitch {u.stick_pitch:+5.2f}  roll {u.stick_roll:+5.2f}  throttle {u.throttle:4.2f}   ({src})")
+            out.append(
+                f"IN USE    stick pitch {u.stick_pitch:+5.2f}  roll {u.stick_roll:+5.2f}  throttle {u.throttle:4.2f}   ({src})"
+            )
         e = self.event
         out.append("last event: -" if e is None else f"last event: {e.kind} at {sim_time(e):.2f} s {e.detail}".rstrip())
         out += ["", HELP]

@@ -27,6 +27,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import ClassVar
 
 from skijump.models.states import LaunchCommand, LsoStatus, PilotInput
 
@@ -172,8 +173,11 @@ class ConsoleStick:
     Until the first event it follows the controls the simulation uses (``follow``, from
     ``/pilot/input``), so the first key press steps from those and does not jump the throttle."""
 
-    KEYS = {"pitch_up": (1, 0, 0), "pitch_down": (-1, 0, 0), "roll_right": (0, 1, 0), "roll_left": (0, -1, 0),
-            "throttle_up": (0, 0, 1), "throttle_down": (0, 0, -1)}  # fmt: skip
+    # key action -> (stick pitch, stick roll, throttle) steps
+    KEYS: ClassVar[dict[str, tuple[int, int, int]]] = {
+        "pitch_up": (1, 0, 0), "pitch_down": (-1, 0, 0), "roll_right": (0, 1, 0), "roll_left": (0, -1, 0),
+        "throttle_up": (0, 0, 1), "throttle_down": (0, 0, -1),
+    }  # fmt: skip
 
     def __init__(self, stick_step: float, throttle_step: float, throttle: float = 1.0) -> None:
         self.stick_step = stick_step
