@@ -4,6 +4,7 @@
     ./skijump analyze BAG... --out DIR
     ./skijump replay BAG [--rate K | --asap] [--topics T...]
     ./skijump modes [--out DIR]
+    ./skijump console pilot|lso [--domain-id N]
     ./skijump bench lockstep | run
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
@@ -117,6 +118,12 @@ def build_parser() -> argparse.ArgumentParser:
     rp = sub.add_parser("replay", help="republish a bag's topics on ROS 2 with /clock")
     replay.add_replay_arguments(rp)
     rp.set_defaults(func=replay.cmd_replay)
+
+    from skijump.consoles.cli import add_console_arguments, cmd_console
+
+    console = sub.add_parser("console", help="human-in-the-loop consoles: pilot (stick, throttle) or lso (LAUNCH/HOLD/ABORT)")
+    add_console_arguments(console)
+    console.set_defaults(func=cmd_console)
 
     md = sub.add_parser("modes", help="run and compare Table 1's control modes B-, B+, C-, C+ (in-process)")
     modes.add_modes_arguments(md)
