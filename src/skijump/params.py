@@ -57,7 +57,7 @@ def _join(path: str, key: str | int) -> str:
 class Config(Mapping[str, Any]):
     """A validated, read-only section: ``cfg.name`` and ``cfg["name"]`` both work."""
 
-    __slots__ = ("_values", "_path")
+    __slots__ = ("_path", "_values")
 
     def __init__(self, values: dict[str, Any], path: str = "") -> None:
         object.__setattr__(self, "_values", dict(values))

@@ -6,7 +6,6 @@ is independent of the aircraft, as in the paper).
 
 from __future__ import annotations
 
-import argparse
 from typing import Any
 
 from skijump_interfaces.msg import DeckState

@@ -17,14 +17,14 @@ from skijump_interfaces.msg import (
 )
 from skijump_interfaces.msg import (
     DeckState,
-    Event as EventMsg,
-    GearLeg as GearLegMsg,
-    GearState as GearStateMsg,
-    LaunchCommand as LaunchCommandMsg,
-    LsoStatus as LsoStatusMsg,
-    PilotInput as PilotInputMsg,
     Wind,
 )
+from skijump_interfaces.msg import Event as EventMsg
+from skijump_interfaces.msg import GearLeg as GearLegMsg
+from skijump_interfaces.msg import GearState as GearStateMsg
+from skijump_interfaces.msg import LaunchCommand as LaunchCommandMsg
+from skijump_interfaces.msg import LsoStatus as LsoStatusMsg
+from skijump_interfaces.msg import PilotInput as PilotInputMsg
 
 from skijump.models.frames import euler_to_matrix
 from skijump.models.states import (
@@ -57,15 +57,15 @@ def stamp(t: float) -> Time:
     return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
 
 
-def _v(a) -> Vector3:  # noqa: ANN001
+def _v(a) -> Vector3:
     return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
 
 
-def _p(a) -> Point:  # noqa: ANN001
+def _p(a) -> Point:
     return Point(x=float(a[0]), y=float(a[1]), z=float(a[2]))
 
 
-def _a(v) -> np.ndarray:  # noqa: ANN001
+def _a(v) -> np.ndarray:
     return np.array([v.x, v.y, v.z])
 
 
@@ -78,7 +78,7 @@ def _quat(R: np.ndarray) -> Quaternion:
     return Quaternion(x=x, y=y, z=z, w=w)
 
 
-def _header(msg, t: float, frame: str) -> None:  # noqa: ANN001
+def _header(msg, t: float, frame: str) -> None:
     msg.header.stamp = stamp(t)
     msg.header.frame_id = frame
 

@@ -17,6 +17,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock as ClockMsg
 from skijump_interfaces.msg import ClockStatus, StepAck, Tick
 from skijump_interfaces.srv import Register
 
@@ -31,6 +32,13 @@ class LockstepNode(Node):
 
     def __init__(self, name: str, scenario: Config) -> None:
         super().__init__(name, parameter_overrides=[Parameter("use_sim_time", value=True)])
+        # Sim time comes from the lockstep ticks: each handled tick sets the node's ROS clock
+        # exactly (lossless, in order), so rclpy's own best-effort /clock subscription (depth 1) is
+        # dropped; /clock is still published for every other node with use_sim_time.
+        self._sim_time = self._time_source
+        if self._sim_time._clock_sub is not None:
+            self.destroy_subscription(self._sim_time._clock_sub)
+            self._sim_time._clock_sub = None
         self.scenario = scenario
         self.participant = name
         self.done = False
@@ -97,6 +105,7 @@ class LockstepNode(Node):
 
     def _on_tick(self, msg: Tick) -> None:
         self._last_heard = time.monotonic()
+        self._sim_time.clock_callback(ClockMsg(clock=msg.time))
         time_ns = msg.time.sec * NS_PER_S + msg.time.nanosec
         if self.gate.on_tick(int(msg.step), time_ns, bool(msg.final)):
             self._run_ready()

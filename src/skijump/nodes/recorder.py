@@ -1,7 +1,7 @@
 """Recorder node: every topic of the run into a rosbag2 bag (``<out>/bag``), step by step.
 
 A lockstep participant like the others: it acknowledges step k only once it holds every message
-of step k (``/clock``, the tick, the deck state, wind, aircraft and gear states, the events the
+of step k (the tick, the deck state, wind, aircraft and gear states, the events the
 state announces, pilot input, launch command and LSO status), then writes them in a fixed order
 with their sim times as log times, so the bag is complete and the same run after run. The bag is
 closed at the normal end (metadata ``skijump.complete: "true"``), and on Ctrl-C, SIGTERM or a
@@ -36,7 +36,7 @@ from skijump.nodes import topics
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import run_node
 from skijump.params import Config
-from skijump.sim.lockstep import NS_PER_S, dt_to_ns
+from skijump.sim.lockstep import NS_PER_S
 from skijump.sim.scenario import scenario_text
 from skijump.tools.bag import RECORDED_TOPICS, BagWriter, typestore
 
@@ -45,7 +45,6 @@ FLUSH_STEPS = 10
 
 # name, topic, type, awaited at the final tick; in the order written for each step
 STREAMS = (
-    ("clock", topics.CLOCK, Clock, True),
     ("deck", topics.DECK_STATE, DeckState, True),
     ("wind", topics.WIND, Wind, False),
     ("pilot", topics.PILOT_INPUT, PilotInput, False),
@@ -66,7 +65,6 @@ class RecorderNode(LockstepNode):
         if out is None:
             raise ConfigError("--out", "the recorder needs an output directory")
         self.bag = BagWriter(out / "bag", scenario_text(scenario), storage)
-        self.dt_ns = dt_to_ns(scenario.sim.dt_s)
         self.store = typestore()
         self.events: dict[int, list[Any]] = {}
         self.ticks: dict[int, Tick] = {}
@@ -79,14 +77,12 @@ class RecorderNode(LockstepNode):
     def _subscribe_raw(self, name: str, topic: str, msg_type: Any) -> None:
         """Take the serialized message (no rclpy decoding) and decode it once with rosbags."""
         msgtype = RECORDED_TOPICS[topic]
-        qos = topics.CLOCK_QOS if topic == topics.CLOCK else topics.DATA_QOS
+        qos = topics.DATA_QOS
 
         def on_raw(data: bytes) -> None:
             msg = self.store.deserialize_cdr(data, msgtype)
             if name == "events":
                 self.events.setdefault(int(msg.step), []).append(msg)
-            elif name == "clock":
-                self.gate.on_input(name, (msg.clock.sec * NS_PER_S + msg.clock.nanosec) // self.dt_ns, msg)
             else:
                 self.gate.on_input(name, int(msg.step), msg)
             self._run_ready()
@@ -103,9 +99,12 @@ class RecorderNode(LockstepNode):
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         write = self.bag.write_message
-        write(topics.CLOCK, time_ns, inputs["clock"])
-        self.bag.write(topics.TICK, time_ns, serialize_message(self.ticks.pop(step)))
-        for name_, topic, _, _ in STREAMS[1:]:
+        tick = self.ticks.pop(step)
+        # /clock of step k is the tick's time, as the clock published it (rebuilt from the tick, so
+        # the recorder need not hold /clock, which the clock may publish to nobody else)
+        self.bag.write(topics.CLOCK, time_ns, serialize_message(Clock(clock=tick.time)))
+        self.bag.write(topics.TICK, time_ns, serialize_message(tick))
+        for name_, topic, _, _ in STREAMS:
             msg = inputs[name_]
             if msg is not None:
                 write(topic, stamp_ns(msg), msg)

@@ -44,8 +44,8 @@ def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], descr
     """Parse arguments, build the node, spin until it is done; never returns."""
     import rclpy
     from rclpy.executors import ExternalShutdownException
-    from rclpy.signals import SignalHandlerOptions
     from rclpy.experimental import EventsExecutor
+    from rclpy.signals import SignalHandlerOptions
 
     try:
         args, argv = parse_args(sys.argv, description)

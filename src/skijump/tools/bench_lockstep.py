@@ -19,8 +19,8 @@ from pathlib import Path
 
 import yaml
 
-from skijump.tools.launcher import Launcher, node_env
 from skijump.sim.scenario import validate_scenario
+from skijump.tools.launcher import Launcher, node_env
 
 
 def _pingpong(seconds: float, env: dict[str, str]) -> float:
@@ -30,9 +30,13 @@ def _pingpong(seconds: float, env: dict[str, str]) -> float:
             [sys.executable, "-m", "skijump.tools.pingpong", "ping", str(seconds)],
             env=env, capture_output=True, text=True, timeout=seconds + 60, check=True,
         )  # fmt: skip
-    finally:
+    finally:  # never leave the echo process behind, whatever happened
         os.killpg(pong.pid, signal.SIGINT)
-        pong.wait(timeout=10)
+        try:
+            pong.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            os.killpg(pong.pid, signal.SIGKILL)
+            pong.wait()
     return float(re.search(r"round_trips_per_s=([0-9.]+)", out.stdout).group(1))  # type: ignore[union-attr]
 
 

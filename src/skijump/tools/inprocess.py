@@ -30,8 +30,8 @@ from skijump.nodes.recorder import stamp_ns
 from skijump.params import Config
 from skijump.sim.lockstep import dt_to_ns
 from skijump.sim.runner import RunResult, run
-from skijump.sim.schedule import StepOutputs
 from skijump.sim.scenario import scenario_text
+from skijump.sim.schedule import StepOutputs
 from skijump.tools.bag import BagWriter
 
 

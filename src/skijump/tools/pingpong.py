@@ -31,6 +31,7 @@ def pong() -> None:
     ex.add_node(node)
     stop: list[int] = []
     signal.signal(signal.SIGINT, lambda s, f: stop.append(s))
+    signal.signal(signal.SIGTERM, lambda s, f: stop.append(s))
     while not stop:
         ex.spin_once(timeout_sec=0.1)
     rclpy.try_shutdown()
