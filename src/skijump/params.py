@@ -119,7 +119,7 @@ def _unwrap_number(value: Any, unit: str, path: str) -> Any:
         return value
     unknown = set(value) - {"value", "unit", "source", "tag", "note"}
     if unknown:
-        raise ConfigError(path, f"unknown key(s) {sorted(unknown)}; allowed: value, unit, source, tag, note")
+        raise ConfigError(path, f"unknown key(s) {sorted(map(str, unknown))}; allowed: value, unit, source, tag, note")
     if "value" not in value:
         raise ConfigError(path, "a number written as a mapping needs a 'value'")
     if "unit" in value and str(value["unit"]) != unit:
