@@ -8,6 +8,7 @@
     ./skijump bench lockstep | run
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
+    ./skijump bag info|recover BAG
     ./skijump clock pause|resume|step N|status [--domain-id N]
 
 Every subcommand answers ``--help``. Errors are printed as one line naming what was wrong (exit
@@ -46,7 +47,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     else:
         domain = args.domain_id if args.domain_id is not None else default_domain()
         only = [n for n in args.only.split(",") if n] if args.only else None
-        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network)
+        peers = [p for p in (args.peers or "").split(";") if p]
+        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network, peers=peers)
         launcher.run()
         has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
     if has_recorder or args.in_process:
@@ -66,6 +68,20 @@ SUMMARY_PREVIEW = ("release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "e
 
 def _fmt(v: object) -> str:
     return f"{v:.3f}" if isinstance(v, float) else str(v)
+
+
+def cmd_bag(args: argparse.Namespace) -> int:
+    from skijump.tools.bag import open_bag, recover_bag
+
+    if args.action == "recover":
+        n = recover_bag(args.bag, "bag recovered after the recorder died")
+        print(f"{args.bag}: recovered {n} message(s); marked incomplete")
+        return 0
+    bag = open_bag(args.bag)
+    print(f"{bag.path}: {'complete' if bag.complete else 'INCOMPLETE'} ({bag.end_reason or 'no end reason'})")
+    for topic, count in bag.counts.items():
+        print(f"  {topic:24s} {bag.topics[topic]:40s} {count}")
+    return 0
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -106,6 +122,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--domain-id", type=domain_id, help="ROS_DOMAIN_ID for every node (default: $ROS_DOMAIN_ID or 0)")
     run.add_argument("--only", metavar="NAMES", help="comma-separated subset of nodes to start here (e.g. clock,carrier)")
     run.add_argument("--network", action="store_true", help="discover peers on the network, not only on this host")
+    run.add_argument("--peers", metavar="HOSTS", help="static DDS peers, ';'-separated (ROS_STATIC_PEERS), e.g. '10.0.0.2;10.0.0.3'")
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
 
@@ -128,6 +145,11 @@ def build_parser() -> argparse.ArgumentParser:
     md = sub.add_parser("modes", help="run and compare Table 1's control modes B-, B+, C-, C+ (in-process)")
     modes.add_modes_arguments(md)
     md.set_defaults(func=modes.cmd_modes)
+
+    bag = sub.add_parser("bag", help="inspect a bag (info), or recover one its recorder left open (recover)")
+    bag.add_argument("action", choices=["info", "recover"])
+    bag.add_argument("bag", type=Path, help="bag folder")
+    bag.set_defaults(func=cmd_bag)
 
     check = sub.add_parser("check", help="validate a scenario file and exit")
     check.add_argument("scenario", type=Path)
