@@ -88,7 +88,8 @@ def cmd_check(args: argparse.Namespace) -> int:
     from skijump.sim.scenario import load_scenario
 
     cfg = load_scenario(args.scenario)
-    print(f"{args.scenario}: valid scenario {cfg.name!r} ({len(cfg.nodes)} nodes, dt {cfg.sim.dt_s:g} s, end {cfg.sim.end_time_s:g} s)")
+    sim = cfg.sim
+    print(f"{args.scenario}: valid scenario {cfg.name!r} ({len(cfg.nodes)} nodes, dt {sim.dt_s:g} s, end {sim.end_time_s:g} s)")
     return 0
 
 
@@ -122,7 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--domain-id", type=domain_id, help="ROS_DOMAIN_ID for every node (default: $ROS_DOMAIN_ID or 0)")
     run.add_argument("--only", metavar="NAMES", help="comma-separated subset of nodes to start here (e.g. clock,carrier)")
     run.add_argument("--network", action="store_true", help="discover peers on the network, not only on this host")
-    run.add_argument("--peers", metavar="HOSTS", help="static DDS peers, ';'-separated (ROS_STATIC_PEERS), e.g. '10.0.0.2;10.0.0.3'")
+    run.add_argument("--peers", metavar="HOSTS", help="static DDS peers, ';'-separated (ROS_STATIC_PEERS)")
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
 
