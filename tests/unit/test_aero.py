@@ -21,12 +21,40 @@ def aero() -> Aerodynamics:
 
 
 def test_table_points_reproduced_out_of_ground_effect(aero):
-    # F-14A table (datasheet 1.3): alpha 10 deg -> CL 1.013, CD 0.168, Cm 0.0048
+    # data file rows at alpha 10 deg: CL 0.70 (DCS Su-33 Cya 0.070/deg), CD 0.1152, Cm 0.0048 (F-14A CMBAS)
     CL, CD, Cm = aero.coefficients(math.radians(10.0), 0.0, 0.0, 5.0)
-    assert (CL, CD, Cm) == pytest.approx((1.013, 0.168, 0.0048), abs=1e-12)
+    assert (CL, CD, Cm) == pytest.approx((0.70, 0.1152, 0.0048), abs=1e-12)
     # stabilator: -0.0140 /deg at 10 deg; pitch damping -18.0 per c q / 2V
     _, _, Cm2 = aero.coefficients(math.radians(10.0), math.radians(-5.0), 0.01, 5.0)
     assert Cm2 - Cm == pytest.approx(-0.0140 * -5.0 + -18.0 * 0.01, abs=1e-12)
+
+
+def test_drag_rows_follow_the_f14_suction_rule():
+    # independent rebuild of the CD rows: CD0 + r CL tan(alpha), r from the F-14A table (datasheet 1.3)
+    cfg = AERO_SPEC.validate({}, "aero")
+    f14_cl = {5: 0.581, 10: 1.013, 15: 1.279, 20: 1.603, 25: 1.774, 30: 1.927, 35: 1.930}
+    f14_cd = {5: 0.0582, 10: 0.168, 15: 0.346, 20: 0.577, 25: 0.821, 30: 1.113, 35: 1.363}
+    for a, cl, cd in zip(cfg.alpha_deg, cfg.cl, cfg.cd, strict=True):
+        if a == 0:
+            continue
+        t = math.tan(math.radians(abs(a)))
+        r = (f14_cd[abs(int(a))] - 0.0252) / (f14_cl[abs(int(a))] * t)
+        assert cd == pytest.approx(cfg.cd[2] + r * cl * math.copysign(t, a), abs=1e-4)  # rows rounded to 1e-4
+
+
+def test_pitching_moment_transferred_from_the_table_reference(aero):
+    # the force acts at the table's reference d = 0.136 c aft of the c.m. (F-14A AERORP 419 in, CG 403 in):
+    # M_cm = M_ref + d F_z; with lift up (F_z < 0) the transfer is nose down
+    ge = aero.ge
+    ref = Aerodynamics(AERO_SPEC.validate({"flaps_down": False, "cd_gear": 0.0, "moment_ref_aft_chords": 0.0},
+                                          "aero"), 62.0, 14.7, 4.2, ge)
+    args = (55.0, 0.0, 8.0, 0.0, 0.05, 0.0, 1.225, 5.0, math.radians(3.0), 0.0)
+    f1, f0 = aero.forces(*args), ref.forces(*args)
+    assert f1[:3] == f0[:3]
+    d = AERO_SPEC.validate({}, "aero").moment_ref_aft_chords * 4.2
+    assert d == pytest.approx(16.0 / (9.82 * 12.0) * 4.2, rel=1e-2)
+    assert f1[4] - f0[4] == pytest.approx(d * f1[2], rel=1e-12)
+    assert f1[4] < f0[4]
 
 
 def test_lift_normal_and_drag_along_airspeed(aero):

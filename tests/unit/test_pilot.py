@@ -19,7 +19,8 @@ def state(t, phase, theta=0.0, q=0.0):
 
 @pytest.mark.parametrize("delay", [0.0, 1.0])
 def test_pull_starts_at_exit_plus_delay_through_lag(delay):
-    p = Pilot.from_config(SPEC.validate({"pull_delay_s": delay, "pre_pull_stick": -0.5, "lag_s": 0.3}, "pilot"))
+    p = Pilot.from_config(SPEC.validate({"pull_delay_s": delay, "pre_pull_stick": -0.5, "lag_s": 0.3,
+                                         "mode": "attitude"}, "pilot"))
     dt, t = 0.01, 0.0
     sticks = []
     while t < 6.0:
@@ -35,3 +36,18 @@ def test_pull_starts_at_exit_plus_delay_through_lag(delay):
     # command saturates at +1 (attitude error 14 deg * k_theta 4 > 1): lag 0.3 s -> 63 % after 0.3 s
     u03 = s[round(t_pull + 0.3, 2)]
     assert (u03 + 0.5) / 1.5 == pytest.approx(1 - math.exp(-0.3 / 0.3), abs=0.04)  # one step of phase
+
+
+def test_stick_mode_pulls_to_the_set_position_and_holds():
+    p = Pilot.from_config(SPEC.validate({"pull_delay_s": 0.0, "pre_pull_stick": -0.6, "pull_stick": 0.7,
+                                         "lag_s": 0.3, "mode": "stick"}, "pilot"))
+    dt, t, s = 0.01, 0.0, {}
+    while t < 5.0:
+        phase = "airborne" if t >= 1.0 - 1e-9 else "ramp"
+        # the attitude and rate seen do not matter in stick mode (open-loop pull)
+        s[t] = p.step(t, state(t, phase, theta=0.5, q=0.3)).stick_pitch
+        t = round(t + dt, 10)
+    assert s[0.99] == pytest.approx(-0.6)
+    # first-order lag from -0.6 toward 0.7: after 0.3 s (one tau) 63 %; one step of phase as above
+    assert (s[1.3] + 0.6) / 1.3 == pytest.approx(1 - math.exp(-1.0), abs=0.04)
+    assert s[4.99] == pytest.approx(0.7, abs=1e-4)  # held: 13 tau after the pull, residual e^-13

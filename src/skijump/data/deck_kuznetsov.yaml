@@ -23,3 +23,4 @@ positions:
   short_j15: {value: 105.0, unit: m, source: "cnwnews.com/html/soceity/cn_js/wqzb/20150605/724276_2.html (J-15 short point)", tag: DOC}
   long: {value: 189.9, unit: m, source: "DCS KUZNECOW.lua RunWays, aft position", tag: DOC}
   long_max: {value: 201.8, unit: m, source: "DCS KUZNECOW.lua RunWays, farthest aft position", tag: DOC}
+  paper: {value: 165.0, unit: m, source: "datasheet 7 consistency fit of the paper's ramp entry 6.7 s / deck exit 8.2 s (55 m ramp) at constant acceleration: flat run ~110 m + ramp 55 m; the paper gives no run length for its Varyag deck", tag: EST}

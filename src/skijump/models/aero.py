@@ -7,10 +7,17 @@ edge down positive), aileron ``d_a`` (rad, right-wing trailing edge up positive 
 
     CL  = k_CL(h/b) [CL0(alpha) + CL_ds(alpha) d_s] + dCL_flap
     CD  = CD0(alpha) + dCD_gear + dCD_flap - (1 - k_CDi(h/b)) K CL_oge^2     K = 1 / (pi e AR)
-    Cm  = Cm0(alpha) + Cm_ds(alpha) d_s + Cmq(alpha) c q / (2V)
+    Cm  = Cm0(alpha) + Cm_ds(alpha) d_s + Cmq(alpha) c q / (2V)      (about the tables' reference R)
     CY  = CY_beta beta;  Cl = Cl_beta beta + Cl_p b p/(2V) + Cl_da d_a;  Cn = Cn_beta beta + Cn_r b r/(2V)
     L, D, Y = qbar S (CL, CD, CY);  F_B = L (sin a, 0, -cos a) - D (u, v, w)/V + Y (0, 1, 0)
-    M_B = qbar S (b Cl, c Cm, b Cn)
+    M_B = qbar S (b Cl, c Cm, b Cn) + (0, d_R F_z, 0)
+
+d_R is the distance of the Cm tables' moment reference R aft of the aircraft c.m. (``moment_ref_aft_chords``
+times c): the aerodynamic force acts at R, so the pitching moment about the c.m. is qbar S c Cm + d_R F_z
+(F_z < 0 for lift: nose down when R is aft of the c.m.). For the F-14A set, R is the JSBSim AERORP
+(x 419 in) and the c.g. of the model is at x 403 in: d_R = 16 in = 0.136 c; the Su-33's c.m. is assumed
+to lie at the same chord fraction ahead of the reference (a static margin of about 0.2 c with CL_alpha
+~ 5.7/rad). The lateral coefficients are placeholders about the c.m. and are not transferred.
 
 The alpha tables are the F-14A JSBSim set built on the AFWAL-TR-80-3141 wind-tunnel data
 (datasheet section 1.3, ``data/f14a_aero.yaml``), applied as coefficients to the Su-33's wing area,
@@ -48,6 +55,7 @@ AERO_SPEC = Section(
         "cmq": Vector(N_ALPHA, "-", doc="pitch damping Cmq per c q/(2V)"),
         "cm_ds_per_deg": Vector(N_ALPHA, "1/deg", doc="stabilator effectiveness dCm/d(d_s)"),
         "cl_ds_per_deg": Vector(N_ALPHA, "1/deg", doc="stabilator lift dCL/d(d_s)"),
+        "moment_ref_aft_chords": Number("-", -0.5, 0.5, doc="moment reference of the Cm tables aft of the c.m., in chords"),
         "oswald_e": Number("-", 0.3, 1.0, doc="span efficiency e (induced part of CD for ground effect)"),
         "cd_gear": Number("-", 0.0, 0.1, doc="gear-down drag increment"),
         "flaps_down": Flag(default=True, doc="takeoff flaps deflected"),
@@ -151,6 +159,7 @@ class Aerodynamics:
         self.cn_b, self.cn_r = cfg.cn_beta, cfg.cn_r
         self.v_min = cfg.min_airspeed_m_s
         self.ge = ground_effect
+        self.d_ref = cfg.moment_ref_aft_chords * chord  # m, reference point aft of the c.m.
 
     def coefficients(self, alpha: float, d_s: float, qhat: float, h_over_b: float) -> tuple[float, float, float]:
         """(CL, CD, Cm) at alpha (rad), stabilator d_s (rad), qhat = c q/(2V), h/b."""
@@ -190,7 +199,7 @@ class Aerodynamics:
         Fz = -L * ca - D * dz
         hb = self.b / (2.0 * Vc)
         Mx = qS * self.b * (self.cl_b * beta + self.cl_p * hb * p + self.cl_da * d_a)
-        My = qS * self.c * Cm
+        My = qS * self.c * Cm + self.d_ref * Fz  # transfer from the table's reference to the c.m.
         Mz = qS * self.b * (self.cn_b * beta + self.cn_r * hb * r)
         return Fx, Fy, Fz, Mx, My, Mz, V, alpha, beta, CL, CD
 

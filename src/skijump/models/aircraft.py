@@ -44,8 +44,10 @@ constant linear and angular acceleration (R_IS(tau) = R_IS(t_k) Exp(omega tau + 
 the coupling error is O(jerk dt^3), for ship motion (omega ~ 0.8 rad/s, pitch ~ 1 deg) below 1e-7 m
 and 1e-8 rad per 10 ms step. Wind, pilot input and launch command are held over the macro step.
 
-Phases: holdback -> deck_run (release, on the LSO's launch command) -> ramp (nose axle past the
-ramp entry) -> airborne (both main axles past the lip: deck exit). Events: release, ramp_entry,
+Phases: holdback -> deck_run (release, on the LSO's launch command) -> ramp (both main axles past
+the ramp entry) -> airborne (both main axles past the lip: deck exit). Entry and exit are timed on the
+same point, the main axles (the gear that carries ~90 % of the weight), so that the paper's 1.5 s
+between ramp entry (6.7 s) and deck exit (8.2 s) is the main gear's run over the 55 m ramp. Events: release, ramp_entry,
 ramp_exit (crossing times interpolated within the inner step), lowest_point (first minimum of the
 c.m. height above the sea after exit), max_aoa (first maximum of the angle of attack after exit),
 touchdown (a wheel reaches the mean sea surface).
@@ -465,13 +467,13 @@ class TakeoffDynamics:
             t0 = self.t + j * h
             if self.phase in ("deck_run", "ramp"):
                 xs, low = self._axles(y_new, c1)
-                if self.phase == "deck_run" and xs[0] >= deck.ramp_entry_x > xs_prev[0]:
-                    fr = (deck.ramp_entry_x - xs_prev[0]) / (xs[0] - xs_prev[0])
+                xm_prev, xm = min(xs_prev[1], xs_prev[2]), min(xs[1], xs[2])
+                if self.phase == "deck_run" and xm >= deck.ramp_entry_x > xm_prev:
+                    fr = (deck.ramp_entry_x - xm_prev) / (xm - xm_prev)
                     self.phase = "ramp"
                     spd = _interp_speed(y, y_new, fr)
                     self.entry_record = {"t": t0 + fr * h, "speed": spd}
-                    events.append((t0 + fr * h, "ramp_entry", spd, "nose axle at the ramp entry"))
-                xm_prev, xm = min(xs_prev[1], xs_prev[2]), min(xs[1], xs[2])
+                    events.append((t0 + fr * h, "ramp_entry", spd, "main axles at the ramp entry"))
                 if self.phase == "ramp" and xm >= deck.lip_x > xm_prev:
                     fr = (deck.lip_x - xm_prev) / (xm - xm_prev)
                     self.phase = "airborne"

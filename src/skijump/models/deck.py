@@ -157,6 +157,7 @@ POSITIONS = Section(
         "short_j15": Number("m", 10.0, 400.0, doc="J-15 short position as quoted in the press"),
         "long": Number("m", 10.0, 400.0, doc="aft position (DCS RunWays)"),
         "long_max": Number("m", 10.0, 400.0, doc="farthest aft position (DCS RunWays)"),
+        "paper": Number("m", 10.0, 400.0, doc="run implied by the paper's timeline (constant-acceleration fit)"),
     },
 )
 

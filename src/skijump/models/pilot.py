@@ -6,7 +6,9 @@ aft = nose up; throttle 0..1, 1 = full afterburner).
     throttle = throttle_setting (1: full afterburner, from the holdback on)
     before the pull:  u_cmd = pre_pull_stick        (stick forward: alpha near zero on the deck run,
                                                      the paper's section 6.2 "drag reduced ... AOA close to zero")
-    after the pull:   attitude mode  u_cmd = k_theta (theta_cmd - theta) - k_q q
+    after the pull:   stick mode     u_cmd = pull_stick                (the stick pulled to a fixed aft position
+                                                                        and held: the paper's "pulling stick")
+                      attitude mode  u_cmd = k_theta (theta_cmd - theta) - k_q q
                       rate mode      u_cmd = k_q (q_cmd - q)
     stick:            u' = (sat(u_cmd) - u) / tau_p  (pilot lag, exact discretization over each step)
     roll:             stick_roll = sat(-k_phi phi - k_p p)   (wings level)
@@ -31,7 +33,9 @@ SPEC = Section(
         "pre_pull_stick": Number("-", -1.0, 1.0, default=-0.6,
                                  doc="stick held on the deck run and until the pull (negative = forward)"),
         "pull_delay_s": Number("s", 0.0, 10.0, default=0.0, doc="pull this long after the ramp exit (B-/C- 0, B+/C+ 1)"),
-        "mode": Choice(("attitude", "rate"), default="attitude", doc="pull to a pitch attitude or a pitch rate"),
+        "mode": Choice(("stick", "attitude", "rate"), default="stick",
+                       doc="pull to a fixed stick position, a pitch attitude or a pitch rate"),
+        "pull_stick": Number("-", -1.0, 1.0, default=0.7, doc="stick position of the pull in stick mode (+ aft)"),
         "pitch_command_deg": Number("deg", -10.0, 40.0, default=14.0, doc="commanded pitch attitude"),
         "pitch_rate_command_dps": Number("deg/s", -20.0, 30.0, default=4.0, doc="commanded pitch rate"),
         "k_theta": Number("1/rad", 0.0, 50.0, default=4.0, doc="stick per rad of attitude error"),
@@ -66,7 +70,9 @@ class Pilot:
         theta, phi = float(ac.euler_I[1]), float(ac.euler_I[0])
         p, q = float(ac.omega_B[0]), float(ac.omega_B[1])
         if pull:
-            if c.mode == "attitude":
+            if c.mode == "stick":
+                u_cmd = c.pull_stick
+            elif c.mode == "attitude":
                 u_cmd = c.k_theta * (self.theta_cmd - theta) - c.k_q * q
             else:
                 u_cmd = c.k_q * (self.q_cmd - q)
