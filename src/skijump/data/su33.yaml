@@ -23,3 +23,4 @@ aileron_deg: {value: 20.0, unit: deg, source: "roll-control travel at full later
 holdback_stiffness_n_m: {value: 1.0e+7, unit: N/m, source: "deck restraint panels at each main wheel, stiff (2 cm at full thrust)", tag: EST}
 holdback_damping_n_s_m: {value: 5.0e+5, unit: N*s/m, source: "about 0.5 of critical for the aircraft on the restraint", tag: EST}
 inner_step_s: {value: 0.001, unit: s, source: "RK4 inner step: gear modes up to ~900 rad/s (stops) need <= 2 ms; 1 ms checked by step halving", tag: EST}
+inner_step_airborne_s: {value: 0.002, unit: s, source: "RK4 inner step past the lip (no tyre contact): nose strut on its top-out stop sqrt(1e8/120) = 913 rad/s, zeta 0.23, |lambda| h = 1.8 < 2.6 (RK4 stability); Table 1 figures agree with 1 ms to < 1 cm and < 0.01 deg (checked)", tag: EST}

@@ -39,7 +39,9 @@ the macro step), ground effect from the height of the wing reference point above
 deck) or the mean sea surface (past the bow); ``aero.Engine`` thrust along its line.
 
 Integration: classical RK4 with a fixed inner step h = dt/ceil(dt/inner_step_s) (1 ms by default)
-inside each macro step dt. Over the macro step the carrier is extrapolated from its state at t_k with
+inside each macro step dt; from the first macro step that starts airborne (past the lip, no tyre can
+touch a deck) with ``inner_step_airborne_s`` (2 ms): the stiffest remaining mode is then the nose strut
+on its top-out stop (913 rad/s, damping ratio 0.23: |lambda| h = 1.8, inside RK4's stability region). Over the macro step the carrier is extrapolated from its state at t_k with
 constant linear and angular acceleration (R_IS(tau) = R_IS(t_k) Exp(omega tau + domega tau^2/2)):
 the coupling error is O(jerk dt^3), for ship motion (omega ~ 0.8 rad/s, pitch ~ 1 deg) below 1e-7 m
 and 1e-8 rad per 10 ms step. Wind, pilot input and launch command are held over the macro step.
@@ -88,6 +90,8 @@ SPEC = Section(
         "holdback_stiffness_n_m": Number("N/m", 1e4, 1e9, doc="restraint stiffness at each main wheel"),
         "holdback_damping_n_s_m": Number("N*s/m", 0.0, 1e8, doc="restraint damping at each main wheel"),
         "inner_step_s": Number("s", 1e-5, 0.01, doc="RK4 inner step (upper bound; dt is split evenly)"),
+        "inner_step_airborne_s": Number("s", 1e-5, 0.01,
+                                        doc="RK4 inner step once airborne (no tyre contact: stiffest mode the top-out stops)"),
         "engine": ENGINE_SPEC,
         "aero": AERO_SPEC,
         "ground_effect": GROUND_EFFECT_SPEC,
@@ -446,7 +450,8 @@ class TakeoffDynamics:
                 stick_roll: float, launch: bool):
         """Integrate t -> t + dt. Returns (diagnostics dict at t + dt, list of (t, kind, value, detail))."""
         model = self.model
-        n = max(1, math.ceil(dt / model.cfg.inner_step_s - 1e-9))
+        step = model.cfg.inner_step_airborne_s if self.phase == "airborne" else model.cfg.inner_step_s
+        n = max(1, math.ceil(dt / step - 1e-9))
         h = dt / n
         stages = carrier_stages(carrier, dt, 2 * n)
         wind = (float(wind_I[0]), float(wind_I[1]), float(wind_I[2]))

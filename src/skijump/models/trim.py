@@ -31,6 +31,9 @@ from skijump.models.frames import euler_to_matrix, rot_y
 from skijump.models.states import CarrierState
 
 
+N_CONTINUATION = 3  # thrust steps 0 -> throttle (Powell's method converges from each previous solution)
+
+
 class TrimError(SkijumpError):
     """The holdback equilibrium could not be found."""
 
@@ -82,8 +85,8 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
 
     with_hb = False
     res = [math.inf]
-    for k in range(9):
-        thr = throttle * k / 8
+    for k in range(N_CONTINUATION + 1):
+        thr = throttle * k / N_CONTINUATION
         sol = root(lambda v: resid(list(v) + [0.0], thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
         u4 = list(sol.x)
         y = _state(model, u4 + [0.0], x_start, frozen.R_IS, np.zeros(3))
