@@ -4,10 +4,14 @@
 # The paper's example (Wang, Wang & Qu 2013, section 6.1): Varyag deck, 55 m ramp, carrier at 12.86 m/s,
 # Sea State 4. Physics sections (aircraft engineer); the lead adds sim / clock / nodes.
 #
-# Tuning (in-process runner, seed 1): ramp entry 6.7 s and deck exit 8.2 s after release, as in the paper,
-# come out at the DCS aft takeoff position "long" (189.9 m run to the lip, DOC), the DCS maximum mass
-# 33 000 kg (DOC; J-15 MTOW 32.5 t) and the DCS full-afterburner thrust table times 0.96 (EST: installation
-# and hot-deck losses). Measured figures: see tests/unit/test_runner.py and the engineer's report.
+# Calibration (in-process runner, seed 1), all on the paper's timeline (ramp entry 6.7 s, deck exit 8.2 s
+# after release, both timed at the main axles): the takeoff run is the datasheet's constant-acceleration fit
+# of that timeline (deck position "paper", 165 m, EST); the mean run acceleration it implies (~4.9 m/s^2) sets
+# the installed thrust at the DCS maximum mass 33 000 kg (DOC): 0.82 x the DCS full-afterburner table (EST).
+# Exit speed ~38.5 m/s relative to the deck (DOC: Kuznetsov clearance speed 120-140 km/h). Air: calm (the
+# paper states only the carrier speed, 12.86 m/s = 25 kn, which is then the wind over deck; its Sea State 4
+# deck motion is the long-period swell of carrier_motion, which needs no local wind): exit airspeed ~51 m/s.
+# Measured figures: tests/unit/test_runner.py and the engineer's report.
 name: paper_c_minus
 description: >
   Table 1 mode C-: bow down at the ramp exit (state C), stick pulled at the ramp exit;
@@ -18,17 +22,22 @@ carrier:
   model: sea
   sea_state: 4
 deck: {}                  # Kuznetsov/Varyag defaults: 12 deg, 55 m horizontal circular ramp
-airwake: {}               # SS4 natural wind 9.77 m/s from ahead + MIL-F-8785C airwake (defaults)
+airwake:                  # MIL-F-8785C airwake and bow up-gust (defaults), scaled with the wind over deck
+  natural_speed_mps: {value: 0.0, unit: m/s, source: "calm air: the paper gives only the carrier speed (12.86 m/s) as the wind over deck; the data file's 9.77 m/s is the Bales SS4 mean wind, which a swell sea does not need", tag: EST}
 aircraft:
-  mass_kg: {value: 33000.0, unit: kg, source: "DCS Su-33 M_max (datasheet 1.1); tuned for the 6.7/8.2 s timeline", tag: DOC}
-  position: long          # DCS aft position, 189.9 m to the lip
+  mass_kg: {value: 33000.0, unit: kg, source: "DCS Su-33 M_max (datasheet 1.1): a fully loaded launch", tag: DOC}
+  position: paper         # 165 m to the lip: the datasheet's fit of the paper's timeline (deck_kuznetsov.yaml)
   engine:
-    thrust_scale: {value: 0.96, unit: "-", source: "installed/hot-deck losses, tuned for the paper's timeline", tag: EST}
+    thrust_scale: {value: 0.82, unit: "-", source: "the paper's timeline implies a mean run acceleration of ~4.9 m/s^2 (datasheet 7), T/W ~0.53 at 33 t: 0.82 x the DCS table (installation, hot deck and the paper's unknown engine rating), tuned to ramp entry 6.7 s / exit 8.2 s", tag: EST}
 pilot:
   throttle: 1.0           # full afterburner (Table 1)
+  pre_pull_stick: -0.6    # nose held down on the deck run and until the pull (paper 6.2: AoA near zero on deck)
+  mode: stick             # the pull: stick to pull_stick and held (paper: "pilot pulling stick")
+  pull_stick: 0.7         # 14 deg stabilator trailing edge up
   pull_delay_s: 0.0       # Table 1: at the ramp exit
 lso:
   policy: bow_down        # Table 1 state C: bow down at the exit
+  run_acceleration_m_s2: {value: 4.9, unit: m/s^2, source: "mean run acceleration of the paper's timeline (datasheet 7) for the predicted exit time", tag: EST}
 
 sim:
   dt_s: 0.01              # macro step (exchange period); the aircraft sub-steps at 1 ms inside it
