@@ -5,8 +5,9 @@ sources:
   fgfs: "xcvb85/Su-27:Systems/jsb-aerodynamics.xml (mean chord)"
 notes: >
   Inertia is the datasheet's estimate (F/A-18 HARV radii of gyration scaled to Su-33 span and length, at
-  28 t), scaled in proportion to the takeoff mass. The aerodynamic coefficients are those of the F-14A
-  (f14a_aero.yaml), used on the Su-33 geometry. The takeoff mass is a scenario parameter.
+  28 t), scaled in proportion to the takeoff mass. The pitching-moment, damping and stabilator
+  coefficients are those of the F-14A, the lift and drag the Su-33's (f14a_aero.yaml), on the Su-33
+  geometry. The takeoff mass is a scenario parameter.
 mass_kg: {value: 28000.0, unit: kg, source: "datasheet 1.1 recommended ski-jump baseline (26-30 t)", tag: EST}
 ref_mass_kg: {value: 28000.0, unit: kg, source: "mass of the inertia estimate (datasheet 1.1)", tag: EST}
 inertia_ref_kg_m2: {value: [96000.0, 586000.0, 679000.0, -12000.0], unit: "kg*m^2", source: "datasheet 1.1 (Ixx, Iyy, Izz, Ixz at 28 t, F/A-18 HARV radii scaled)", tag: EST}

@@ -16,12 +16,16 @@ d_R is the distance of the Cm tables' moment reference R aft of the aircraft c.m
 times c): the aerodynamic force acts at R, so the pitching moment about the c.m. is qbar S c Cm + d_R F_z
 (F_z < 0 for lift: nose down when R is aft of the c.m.). For the F-14A set, R is the JSBSim AERORP
 (x 419 in) and the c.g. of the model is at x 403 in: d_R = 16 in = 0.136 c; the Su-33's c.m. is assumed
-to lie at the same chord fraction ahead of the reference (a static margin of about 0.2 c with CL_alpha
-~ 5.7/rad). The lateral coefficients are placeholders about the c.m. and are not transferred.
+to lie at the same chord fraction ahead of the reference (with the Su-33 lift below, dCm/dalpha about
+the c.m. ~ -0.9/rad, a static margin ~0.23 c). The lateral coefficients are placeholders about the c.m.
+and are not transferred.
 
-The alpha tables are the F-14A JSBSim set built on the AFWAL-TR-80-3141 wind-tunnel data
-(datasheet section 1.3, ``data/f14a_aero.yaml``), applied as coefficients to the Su-33's wing area,
-span and chord: a stated substitute, since no Su-33 pitch data are public.
+Tables (``data/f14a_aero.yaml``): Cm0, Cmq and the stabilator terms are the F-14A JSBSim set built on the
+AFWAL-TR-80-3141 wind-tunnel data (datasheet section 1.3), applied as coefficients to the Su-33's wing
+area, span and chord: a stated substitute, since no Su-33 pitch data are public. CL0 and CD0 are the
+Su-33's own (DCS SFM lift slope 0.070/deg to CLmax 1.6, aspect ratio 3.5; drag CD0 + r(alpha) CL tan(alpha)
+with the F-14A's suction ratio r): the F-14A's 22 deg-swept, aspect-ratio-7 wing lift would overstate
+the Su-33's by ~40 %.
 
 Ground effect (datasheet section 6): ``h`` is the height of the wing reference point above the
 surface below it (the deck while the point is over the deck, the mean sea surface after the bow), so
