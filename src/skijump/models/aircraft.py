@@ -39,13 +39,17 @@ the macro step), ground effect from the height of the wing reference point above
 deck) or the mean sea surface (past the bow); ``aero.Engine`` thrust along its line.
 
 Integration: classical RK4 with a fixed inner step h = dt/ceil(dt/inner_step_s) (1 ms by default)
-inside each macro step dt. Over the macro step the carrier is extrapolated from its state at t_k with
+inside each macro step dt; from the first macro step that starts airborne (past the lip, no tyre can
+touch a deck) with ``inner_step_airborne_s`` (2 ms): the stiffest remaining mode is then the nose strut
+on its top-out stop (913 rad/s, damping ratio 0.23: |lambda| h = 1.8, inside RK4's stability region). Over the macro step the carrier is extrapolated from its state at t_k with
 constant linear and angular acceleration (R_IS(tau) = R_IS(t_k) Exp(omega tau + domega tau^2/2)):
 the coupling error is O(jerk dt^3), for ship motion (omega ~ 0.8 rad/s, pitch ~ 1 deg) below 1e-7 m
 and 1e-8 rad per 10 ms step. Wind, pilot input and launch command are held over the macro step.
 
-Phases: holdback -> deck_run (release, on the LSO's launch command) -> ramp (nose axle past the
-ramp entry) -> airborne (both main axles past the lip: deck exit). Events: release, ramp_entry,
+Phases: holdback -> deck_run (release, on the LSO's launch command) -> ramp (both main axles past
+the ramp entry) -> airborne (both main axles past the lip: deck exit). Entry and exit are timed on the
+same point, the main axles (the gear that carries ~90 % of the weight), so that the paper's 1.5 s
+between ramp entry (6.7 s) and deck exit (8.2 s) is the main gear's run over the 55 m ramp. Events: release, ramp_entry,
 ramp_exit (crossing times interpolated within the inner step), lowest_point (first minimum of the
 c.m. height above the sea after exit), max_aoa (first maximum of the angle of attack after exit),
 touchdown (a wheel reaches the mean sea surface).
@@ -86,6 +90,8 @@ SPEC = Section(
         "holdback_stiffness_n_m": Number("N/m", 1e4, 1e9, doc="restraint stiffness at each main wheel"),
         "holdback_damping_n_s_m": Number("N*s/m", 0.0, 1e8, doc="restraint damping at each main wheel"),
         "inner_step_s": Number("s", 1e-5, 0.01, doc="RK4 inner step (upper bound; dt is split evenly)"),
+        "inner_step_airborne_s": Number("s", 1e-5, 0.01,
+                                        doc="RK4 inner step once airborne (no tyre contact: stiffest mode the top-out stops)"),
         "engine": ENGINE_SPEC,
         "aero": AERO_SPEC,
         "ground_effect": GROUND_EFFECT_SPEC,
@@ -444,7 +450,8 @@ class TakeoffDynamics:
                 stick_roll: float, launch: bool):
         """Integrate t -> t + dt. Returns (diagnostics dict at t + dt, list of (t, kind, value, detail))."""
         model = self.model
-        n = max(1, math.ceil(dt / model.cfg.inner_step_s - 1e-9))
+        step = model.cfg.inner_step_airborne_s if self.phase == "airborne" else model.cfg.inner_step_s
+        n = max(1, math.ceil(dt / step - 1e-9))
         h = dt / n
         stages = carrier_stages(carrier, dt, 2 * n)
         wind = (float(wind_I[0]), float(wind_I[1]), float(wind_I[2]))
@@ -465,13 +472,13 @@ class TakeoffDynamics:
             t0 = self.t + j * h
             if self.phase in ("deck_run", "ramp"):
                 xs, low = self._axles(y_new, c1)
-                if self.phase == "deck_run" and xs[0] >= deck.ramp_entry_x > xs_prev[0]:
-                    fr = (deck.ramp_entry_x - xs_prev[0]) / (xs[0] - xs_prev[0])
+                xm_prev, xm = min(xs_prev[1], xs_prev[2]), min(xs[1], xs[2])
+                if self.phase == "deck_run" and xm >= deck.ramp_entry_x > xm_prev:
+                    fr = (deck.ramp_entry_x - xm_prev) / (xm - xm_prev)
                     self.phase = "ramp"
                     spd = _interp_speed(y, y_new, fr)
                     self.entry_record = {"t": t0 + fr * h, "speed": spd}
-                    events.append((t0 + fr * h, "ramp_entry", spd, "nose axle at the ramp entry"))
-                xm_prev, xm = min(xs_prev[1], xs_prev[2]), min(xs[1], xs[2])
+                    events.append((t0 + fr * h, "ramp_entry", spd, "main axles at the ramp entry"))
                 if self.phase == "ramp" and xm >= deck.lip_x > xm_prev:
                     fr = (deck.lip_x - xm_prev) / (xm - xm_prev)
                     self.phase = "airborne"
