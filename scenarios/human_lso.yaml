@@ -35,7 +35,7 @@ lso:
 
 sim:
   dt_s: 0.01              # macro step (exchange period); the aircraft sub-steps at 1 ms inside it
-  end_time_s: 22.0        # the LSO's safest window releases at ~6.8 s; exit ~8 s later; >= 7 s of flight
+  end_time_s: 26.0        # release by 6.8 s, deck exit ~8.2 s later, lowest point ~8-9 s after the exit
 clock:
   mode: paced             # a person is in the loop: 1x real time (a fraction, e.g. 0.5, gives more time to act)
   rate: 1.0

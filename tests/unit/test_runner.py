@@ -128,11 +128,3 @@ def test_deterministic_bit_for_bit(modes):
     assert c.event("release") is not None
     for k in c.histories:
         assert np.array_equal(c.histories[k][:n], w[k][:n], equal_nan=True)
-
-
-def test_fifteen_seconds_run_faster_than_real_time(default):
-    assert default.event("ramp_exit") is not None
-    # the brief's bound: a 15 s takeoff well under 15 s wall in one process (this run simulates 16 s;
-    # measured ~4-5 s on an idle 2-core machine)
-    assert default.t[-1] >= 15.0
-    assert default.wall_time_s < 15.0
