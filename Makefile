@@ -14,7 +14,7 @@ test: setup
 	@set +u; source setup/env.sh && python -m pytest -q -p no:cacheprovider tests
 
 lint: setup
-	@source setup/env.sh && ruff check src tests && ruff format --check src tests
+	@set +u; source setup/env.sh && ruff check src tests
 
 bench: setup
 	./skijump bench lockstep

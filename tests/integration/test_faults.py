@@ -66,7 +66,7 @@ class Run:
                 return
             assert self.proc.poll() is None, "".join(self.lines)[-3000:]
             time.sleep(0.05)
-        raise AssertionError("the run did not reach step %d:\n%s" % (step, "".join(self.lines)[-3000:]))
+        raise AssertionError(f"the run did not reach step {step}:\n" + "".join(self.lines)[-3000:])
 
     def pid_of(self, name: str) -> int:
         res = subprocess.run(["pgrep", "-f", "--", f"--name {name} --out {self.out}"], capture_output=True, text=True)

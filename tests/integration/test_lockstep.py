@@ -53,7 +53,7 @@ def test_launcher_names_a_killed_node(tmp_path: Path, domain_id: int) -> None:
     pid = int(subprocess.run(["pgrep", "-f", "--", f"--name probe_2 --out {out}"], capture_output=True, text=True).stdout.split()[0])
     t_kill = time.monotonic()
     subprocess.run(["kill", "-KILL", str(pid)], check=True)
-    stdout, stderr = proc.communicate(timeout=60)
+    _stdout, stderr = proc.communicate(timeout=60)
     elapsed = time.monotonic() - t_kill
     assert proc.returncode == 1
     assert "node probe_2 was killed by SIGKILL" in stderr

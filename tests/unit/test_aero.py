@@ -59,7 +59,7 @@ def test_pitching_moment_transferred_from_the_table_reference(aero):
 
 def test_lift_normal_and_drag_along_airspeed(aero):
     u, v, w = 60.0, 3.0, 8.0
-    Fx, Fy, Fz, *_, V, alpha, beta, CL, CD = aero.forces(u, v, w, 0.0, 0.0, 0.0, 1.225, 5.0, 0.0, 0.0)
+    Fx, Fy, Fz, *_, V, alpha, beta, _CL, CD = aero.forces(u, v, w, 0.0, 0.0, 0.0, 1.225, 5.0, 0.0, 0.0)
     qS = 0.5 * 1.225 * V * V * 62.0
     vhat = np.array([u, v, w]) / V
     F = np.array([Fx, Fy, Fz])

@@ -29,9 +29,10 @@ def free_model(deck) -> ac.Aircraft:
     return m
 
 
-def rotating_carrier(w, R=np.eye(3), v=(0.0, 0.0, 0.0)) -> CarrierState:
+def rotating_carrier(w, R=None, v=(0.0, 0.0, 0.0)) -> CarrierState:
     z = np.zeros(3)
-    return CarrierState(0.0, z.copy(), np.array(v, float), z, z, z, np.array(w, float), z, np.asarray(R))
+    R = np.eye(3) if R is None else np.asarray(R)
+    return CarrierState(0.0, z.copy(), np.array(v, float), z, z, z, np.array(w, float), z, R)
 
 
 def test_fictitious_accelerations_in_uniform_rotation(deck):
@@ -56,7 +57,7 @@ def test_ballistic_in_inertial_frame_after_the_lip(deck):
     # carrier steaming at 12 m/s and pitching at a constant rate: the aircraft, free of forces, must
     # follow the inertial parabola whatever the carrier frame does
     w = np.array([0.0, 0.01, 0.0])
-    c0 = rotating_carrier(w, v=(12.0, 0.0, 0.0))
+    rotating_carrier(w, v=(12.0, 0.0, 0.0))
     r0 = np.array([deck.lip_x + 5.0, 0.0, deck.lip_z - 3.0])
     v_rel = np.array([45.0 * math.cos(0.2), 0.0, -45.0 * math.sin(0.2)])
     y0 = [*r0, *v_rel, 1.0, 0.0, 0.0, 0.0, *w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -65,7 +66,7 @@ def test_ballistic_in_inertial_frame_after_the_lip(deck):
     v_I0 = np.array([12.0, 0.0, 0.0]) + v_rel + np.cross(w, r0)
     dt, T = 0.01, 3.0
     t = 0.0
-    for _ in range(int(round(T / dt))):
+    for _ in range(round(T / dt)):
         # the carrier state at t (uniform rotation about S's y axis, constant velocity)
         R = euler_to_matrix(0.0, w[1] * t, 0.0)
         c = CarrierState(t, np.array([12.0 * t, 0.0, 0.0]), np.array([12.0, 0.0, 0.0]), np.zeros(3), np.zeros(3),

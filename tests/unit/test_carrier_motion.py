@@ -116,7 +116,7 @@ def test_realized_m0_matches_target_2sqrt_m0(sea):
     # T = 20 000 s and dw ~ 0.009 rad/s they are ~0.5 % per pair; allow 5 % (checked over seeds below)
     t = np.arange(0.0, 20000.0, 1.0)
     x = record(sea, t)
-    for j, d in enumerate(DOFS):
+    for j in range(len(DOFS)):
         assert 2.0 * np.std(x[j]) == pytest.approx(2.0 * math.sqrt(m0_target[j]), rel=0.05)
 
 

@@ -80,7 +80,7 @@ def test_drop_test_matches_solve_ivp_and_conserves_energy(main_leg):
     f_ref, _ = reference_rhs(cfg)
 
     def f(y):
-        zb, vb, zu, vu, W = y
+        zb, vb, zu, vu, _W = y
         s, sd = zu - zb, vu - vb
         N = ty.normal_force(-zu, -vu)
         Fs = st.force(s, sd)

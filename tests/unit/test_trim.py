@@ -43,7 +43,7 @@ def test_strut_strokes_match_lever_rule_loads(setup):
     z = np.zeros(3)
     calm = CarrierState(0.0, z, z, z, z, z, z, z, np.eye(3))  # no wind over deck: no aero
     y0, _ = trim_holdback(model, deck.start_x("long"), calm, (0.0, 0.0, 0.0), 0.0, 0.0)
-    nose, right, left = model.gear.legs
+    nose, right, _left = model.gear.legs
     out = {}
     model.rhs(y0, ac.carrier_stages(calm, 0.0, 1)[0], (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, False, 0.0, 0.0), out)
     xn, xm = out["legs"][0][7].contact_x, out["legs"][1][7].contact_x

@@ -187,9 +187,9 @@ class Aerodynamics:
                h_over_b: float, d_s: float, d_a: float) -> tuple[float, ...]:
         """(Fx, Fy, Fz, Mx, My, Mz) in B (N, N m), then (V, alpha, beta, CL, CD)."""
         V = math.sqrt(u * u + v * v + w * w)
-        Vc = V if V > self.v_min else self.v_min
-        alpha = math.atan2(w, u) if V > self.v_min else 0.0
-        beta = math.asin(max(-1.0, min(1.0, v / Vc))) if V > self.v_min else 0.0
+        Vc = V if self.v_min < V else self.v_min
+        alpha = math.atan2(w, u) if self.v_min < V else 0.0
+        beta = math.asin(max(-1.0, min(1.0, v / Vc))) if self.v_min < V else 0.0
         CL, CD, Cm = self.coefficients(alpha, d_s, self.c * q / (2.0 * Vc), h_over_b)
         qS = 0.5 * rho * V * V * self.S
         L, D, Y = qS * CL, qS * CD, qS * self.cy_b * beta

@@ -41,8 +41,9 @@ deck) or the mean sea surface (past the bow); ``aero.Engine`` thrust along its l
 Integration: classical RK4 with a fixed inner step h = dt/ceil(dt/inner_step_s) (1 ms by default)
 inside each macro step dt; from the first macro step that starts airborne (past the lip, no tyre can
 touch a deck) with ``inner_step_airborne_s`` (2 ms): the stiffest remaining mode is then the nose strut
-on its top-out stop (913 rad/s, damping ratio 0.23: |lambda| h = 1.8, inside RK4's stability region). Over the macro step the carrier is extrapolated from its state at t_k with
-constant linear and angular acceleration (R_IS(tau) = R_IS(t_k) Exp(omega tau + domega tau^2/2)):
+on its top-out stop (913 rad/s, damping ratio 0.23: |lambda| h = 1.8, inside RK4's stability region).
+Over the macro step the carrier is extrapolated from its state at t_k with constant linear and angular
+acceleration (R_IS(tau) = R_IS(t_k) Exp(omega tau + domega tau^2/2)):
 the coupling error is O(jerk dt^3), for ship motion (omega ~ 0.8 rad/s, pitch ~ 1 deg) below 1e-7 m
 and 1e-8 rad per 10 ms step. Wind, pilot input and launch command are held over the macro step.
 
@@ -550,5 +551,16 @@ def _interp_speed(y0, y1, fr: float) -> float:
     return math.sqrt(vx * vx + vy * vy + vz * vz)
 
 
-__all__ = ["SPEC", "Aircraft", "carrier_stages", "rk4_step", "normalize_quaternion", "quat_of", "gear_state",
-           "euler_from", "quat_to_matrix", "N_STATE", "TakeoffDynamics"]
+__all__ = [
+    "N_STATE",
+    "SPEC",
+    "Aircraft",
+    "TakeoffDynamics",
+    "carrier_stages",
+    "euler_from",
+    "gear_state",
+    "normalize_quaternion",
+    "quat_of",
+    "quat_to_matrix",
+    "rk4_step",
+]

@@ -79,7 +79,7 @@ SPEC = Section("landing gear", {"nose": NOSE_SPEC, "main": MAIN_SPEC})
 class Strut:
     """Oleo-pneumatic strut: force along its axis from stroke, rate and side load (module docstring)."""
 
-    __slots__ = ("S", "A", "p0", "V0", "n", "c_comp", "c_reb", "mu_s", "mu_b", "v_f", "k_l", "c_l", "p0A")
+    __slots__ = ("A", "S", "V0", "c_comp", "c_l", "c_reb", "k_l", "mu_b", "mu_s", "n", "p0", "p0A", "v_f")
 
     def __init__(self, stroke: float, air_area: float, preload: float, gas_volume: float, n: float,
                  oil_area: float, oil_density: float, cd: float, orifice: float, rebound_ratio: float,
@@ -142,7 +142,7 @@ class Strut:
 class Tyre:
     """Tyre as a radial spring-damper at the deck contact, with rolling and lateral friction."""
 
-    __slots__ = ("r", "k", "c", "mu_r", "v_r", "mu_y", "v_y")
+    __slots__ = ("c", "k", "mu_r", "mu_y", "r", "v_r", "v_y")
 
     def __init__(self, radius: float, k: float, c: float, mu_roll: float, v_roll: float,
                  mu_side: float, v_side: float) -> None:
@@ -167,7 +167,7 @@ class Tyre:
 class Leg:
     """One gear leg: strut axis and axle position in B, unsprung mass, strut and tyre."""
 
-    __slots__ = ("name", "gx", "gy", "gz", "ex", "ey", "ez", "m", "strut", "tyre")
+    __slots__ = ("ex", "ey", "ez", "gx", "gy", "gz", "m", "name", "strut", "tyre")
 
     def __init__(self, name: str, cfg, side: float) -> None:
         self.name = name

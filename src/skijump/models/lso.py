@@ -93,7 +93,7 @@ class Lso:
         self.cfg = cfg
         self.deck = deck
         self.ts = cfg.sample_period_s
-        self.n_win = int(round(cfg.window_s / self.ts))
+        self.n_win = round(cfg.window_s / self.ts)
         self.pitch: list[float] = []
         self.heave: list[float] = []
         self.k_next = 0  # index of the next sample time k * ts
@@ -123,7 +123,7 @@ class Lso:
     def _predict(self, t: float, t_run: float) -> tuple[float, float, float, float]:
         """(exit time, pitch, pitch rate, heave rate) predicted at t + t_run."""
         t_last = (self.k_next - 1) * self.ts
-        n = max(2, int(math.ceil((t + t_run - t_last) / self.ts)) + 2)
+        n = max(2, math.ceil((t + t_run - t_last) / self.ts) + 2)
         pp = self.ar_pitch.predict(self.pitch, n)
         hh = self.ar_heave.predict(self.heave, n)
         tau = (t + t_run - t_last) / self.ts  # in samples after the last one (index 0 <-> tau 1)

@@ -30,7 +30,6 @@ from skijump.models.aircraft import Aircraft, carrier_stages, quat_of
 from skijump.models.frames import euler_to_matrix, rot_y
 from skijump.models.states import CarrierState
 
-
 N_CONTINUATION = 3  # thrust steps 0 -> throttle (Powell's method converges from each previous solution)
 
 
@@ -87,17 +86,17 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     res = [math.inf]
     for k in range(N_CONTINUATION + 1):
         thr = throttle * k / N_CONTINUATION
-        sol = root(lambda v: resid(list(v) + [0.0], thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
+        sol = root(lambda v: resid([*list(v), 0.0], thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
         u4 = list(sol.x)
-        y = _state(model, u4 + [0.0], x_start, frozen.R_IS, np.zeros(3))
+        y = _state(model, [*u4, 0.0], x_start, frozen.R_IS, np.zeros(3))
         fx = model.rhs(y, cs, wind, (thr, d_s, d_a, False, 0.0, 0.0))[3]
         with_hb = fx > 0.0
         if with_hb:
             e0 = u[4] if u[4] > 0.0 else model.M * fx / (2.0 * model.k_hb)
-            sol = root(lambda v: resid(v, thr, True), u[:4] + [e0], method="hybr", options={"xtol": 1e-13})
+            sol = root(lambda v: resid(v, thr, True), [*u[:4], e0], method="hybr", options={"xtol": 1e-13})
             u = list(sol.x)
         else:
-            u = u4 + [0.0]
+            u = [*u4, 0.0]
         res = resid(u, thr, with_hb)
         if not sol.success or max(abs(v) for v in res) > 1e-6:
             raise TrimError(f"holdback trim did not converge at throttle {thr:g} "

@@ -29,7 +29,7 @@ class GridProcess:
         length = np.atleast_1d(np.asarray(length, dtype=float))
         self.lo = float(lo)
         self.step = float(step)
-        n = max(int(math.ceil((hi - lo) / step)) + 1, 2)
+        n = max(math.ceil((hi - lo) / step) + 1, 2)
         self.n = n
         white = rng.standard_normal((len(sigma), n))
         table = np.empty((len(sigma), n))

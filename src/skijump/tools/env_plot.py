@@ -18,12 +18,12 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from skijump.models.airwake import COMPONENTS, Airwake  # noqa: E402
-from skijump.models.carrier_motion import CarrierMotion  # noqa: E402
-from skijump.models.deck import Deck  # noqa: E402
+from skijump.models.airwake import COMPONENTS, Airwake
+from skijump.models.carrier_motion import CarrierMotion
+from skijump.models.deck import Deck
 
 
 def build_environment(scenario) -> tuple[Deck, CarrierMotion, Airwake]:
@@ -82,7 +82,7 @@ def _deck_motion(carrier: CarrierMotion, duration: float, path: Path) -> Path:
         a.set_ylabel(label)
         a.grid(True, alpha=0.4)
         a.legend(fontsize=8, loc="upper right")
-    amp, w = carrier.pitch_amplitude_frequency()
+    _amp, w = carrier.pitch_amplitude_frequency()
     axs[0].set_title(f"Deck motion at S, ship speed {carrier.speed:.2f} m/s; pitch mean frequency {w:.2f} rad/s")
     axs[-1].set_xlabel("t (s)")
     fig.tight_layout()
