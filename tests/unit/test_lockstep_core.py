@@ -97,3 +97,13 @@ def test_a_participant_can_end_the_run_at_the_next_tick() -> None:
     assert core.next_tick() == 5 and core.final_step == 5
     core.ack("a", 5)
     assert core.finished
+
+
+def test_a_repeated_registration_is_accepted_even_after_the_start() -> None:
+    """A participant whose reply was lost asks again; it must not be turned away."""
+    core = ClockCore(("a", "b"), 10, 5)
+    core.register("a")
+    core.register("b")
+    core.next_tick()
+    assert core.register("b") == (True, "'b' was already registered")
+    assert core.register("c")[0] is False

@@ -27,6 +27,9 @@ from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, StepGate
 
 
+REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
+
+
 class LockstepNode(Node):
     """A ROS 2 node that takes part in the lockstep run under ``name``."""
 
@@ -85,15 +88,24 @@ class LockstepNode(Node):
         limit = self.scenario.clock.discovery_timeout_s
         if not self._register.wait_for_service(timeout_sec=limit):
             raise LockstepError(f"{self.participant}: no lockstep clock answered within {limit:g} s")
-        future = self._register.call_async(Register.Request(participant=self.participant))
+        # A service reply can be lost while the client's reply reader is still being discovered
+        # (rmw: "failed to send response"), or on a lossy link: ask again until the clock answers
+        # (registering twice is harmless), or until its first tick shows we take part anyway.
         deadline = time.monotonic() + limit
-        while not future.done():
-            if time.monotonic() > deadline:
-                raise LockstepError(f"{self.participant}: registration with the clock timed out")
-            self.executor.spin_once(timeout_sec=0.05)  # type: ignore[union-attr]
-        reply = future.result()
-        if reply is None or not reply.accepted:
-            raise LockstepError(f"{self.participant}: the clock refused registration: {reply.message if reply else '?'}")
+        reply = None
+        while reply is None and self.gate.last_step < 0 and self.gate.tick is None:
+            future = self._register.call_async(Register.Request(participant=self.participant))
+            retry_at = time.monotonic() + REGISTER_RETRY_S
+            while not future.done() and time.monotonic() < retry_at and self.gate.tick is None:
+                if time.monotonic() > deadline:
+                    raise LockstepError(f"{self.participant}: registration with the clock timed out after {limit:g} s")
+                self.executor.spin_once(timeout_sec=0.05)  # type: ignore[union-attr]
+            if future.done():
+                reply = future.result()
+            else:
+                self._register.remove_pending_request(future)
+        if reply is not None and not reply.accepted:
+            raise LockstepError(f"{self.participant}: the clock refused registration: {reply.message}")
         self._registered = True
         self._last_heard = time.monotonic()
         self.get_logger().info("registered with the lockstep clock")

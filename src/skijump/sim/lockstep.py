@@ -56,12 +56,12 @@ class ClockCore:
     budget: int | None = None  # steps still allowed while paused by step-N
 
     def register(self, name: str) -> tuple[bool, str]:
+        if name in self.registered:
+            return True, f"{name!r} was already registered"  # a repeated request (a reply was lost)
         if self.step >= 0:
             return False, f"the run has started (step {self.step}); {name!r} cannot join now"
         if name not in self.expected:
             return False, f"{name!r} is not a participant of this scenario (expected: {', '.join(self.expected)})"
-        if name in self.registered:
-            return True, f"{name!r} was already registered"
         self.registered.add(name)
         return True, "registered"
 
