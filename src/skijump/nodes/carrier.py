@@ -1,7 +1,10 @@
 """Carrier-motion node: publishes the deck state (``/carrier/deck_state``) of every step, t_0..t_N.
 
 Thin adapter over :class:`skijump.sim.steppers.CarrierStepper` (no inputs: the carrier's motion
-is independent of the aircraft, as in the paper).
+is independent of the aircraft, as in the paper). Because nothing it computes depends on the
+others, it works one step ahead: deck state 0 right after registering, deck state k+1 on tick k,
+so the other nodes never wait for it (the data, and the bag, are the same as computing it on
+tick k+1).
 """
 
 from __future__ import annotations
@@ -24,8 +27,16 @@ class CarrierNode(LockstepNode):
         self.stepper = CarrierStepper(scenario)
         self.pub = self.create_publisher(DeckState, topics.DECK_STATE, topics.DATA_QOS)
 
-    def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
+    def start(self) -> None:
+        super().start()
+        self._publish(0)
+
+    def _publish(self, step: int) -> None:
         self.pub.publish(carrier_to_msg(self.stepper.step(self.step_time(step)), step))
+
+    def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
+        if not final:
+            self._publish(step + 1)
 
 
 def main() -> None:

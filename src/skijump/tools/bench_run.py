@@ -1,9 +1,10 @@
 """``./skijump bench run [SCENARIO]``: the default scenario distributed and in-process.
 
 Prints, from one run of each on this machine: the real-time factors, the share of the distributed
-wall time spent in the models (each node's time inside its step computation, summed over the
-nodes on the critical path being an upper bound) versus messaging and waiting, and the messages
-recorded per second. The last line is ``distributed_rtf=<factor>``.
+wall time spent in the models (each node's wall time inside its step computation, publishing
+included, summed over the nodes on the critical path: an upper bound, since on 2 cores a node's
+step is also slowed by the others) versus messaging and waiting, and the messages recorded per
+second. The last line is ``distributed_rtf=<factor>``.
 """
 
 from __future__ import annotations
@@ -46,10 +47,10 @@ def main(args: argparse.Namespace, domain: int) -> int:
     for name, c in sorted(compute.items()):
         print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time)")
     physics = sum(c for n, c in compute.items() if n != "recorder")
-    critical = compute.get("aircraft", 0.0) + compute.get("carrier", 0.0) + max(
-        compute.get("airwake", 0.0), compute.get("pilot", 0.0), compute.get("lso", 0.0)
-    )
-    print(f"physics_share_of_wall={critical / dist_wall:.2f} (critical path: carrier + slowest of airwake/pilot/lso + aircraft)")
+    # the carrier works a step ahead (off the critical path); airwake, pilot and LSO run side by side
+    critical = compute.get("aircraft", 0.0) + max(compute.get("airwake", 0.0), compute.get("pilot", 0.0), compute.get("lso", 0.0))
+    print(f"physics_share_of_wall={critical / dist_wall:.2f} (critical path: slowest of airwake/pilot/lso + aircraft; "
+          "a node's compute includes publishing its outputs)")  # fmt: skip
     print(f"messaging_and_waiting_share_of_wall={1 - critical / dist_wall:.2f}  (all models' compute: {physics:.2f} s)")
     print(f"recorder_compute_s={compute.get('recorder', 0.0):.2f}  messages_recorded={n_msgs}  "
           f"messages_per_s={n_msgs / dist_wall:.0f}")  # fmt: skip
