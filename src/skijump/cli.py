@@ -8,6 +8,7 @@
     ./skijump bench lockstep | run
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
+    ./skijump env-plot SCENARIO [--out DIR]
     ./skijump bag info|recover BAG
     ./skijump clock pause|resume|step N|status [--domain-id N]
 
@@ -84,6 +85,19 @@ def cmd_bag(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_env_plot(args: argparse.Namespace) -> int:
+    from skijump.sim.scenario import load_scenario
+    from skijump.tools.env_plot import plot_environment
+
+    scenario = load_scenario(args.scenario)
+    if not 1.0 <= args.duration <= 600.0:
+        raise ConfigError("--duration", f"{args.duration:g} is out of range; allowed [1, 600] s")
+    out = (args.out or ROOT / "runs" / f"env-{scenario.name}").resolve()
+    for path in plot_environment(scenario, out, duration_s=args.duration):
+        print(path)
+    return 0
+
+
 def cmd_check(args: argparse.Namespace) -> int:
     from skijump.sim.scenario import load_scenario
 
@@ -151,6 +165,12 @@ def build_parser() -> argparse.ArgumentParser:
     bag.add_argument("action", choices=["info", "recover"])
     bag.add_argument("bag", type=Path, help="bag folder")
     bag.set_defaults(func=cmd_bag)
+
+    env = sub.add_parser("env-plot", help="draw a scenario's deck profile, a sample of deck motion and airwake (PNG)")
+    env.add_argument("scenario", type=Path)
+    env.add_argument("--out", type=Path, help="output directory (default runs/env-<name>)")
+    env.add_argument("--duration", type=float, default=120.0, help="seconds of deck motion to draw (default 120)")
+    env.set_defaults(func=cmd_env_plot)
 
     check = sub.add_parser("check", help="validate a scenario file and exit")
     check.add_argument("scenario", type=Path)

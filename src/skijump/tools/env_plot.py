@@ -27,12 +27,11 @@ from skijump.models.deck import Deck
 
 
 def build_environment(scenario) -> tuple[Deck, CarrierMotion, Airwake]:
-    """The scenario's deck, carrier motion and airwake, wired as a run wires them."""
-    deck = Deck.from_config(scenario.deck)
-    carrier = CarrierMotion.from_config(scenario.carrier, scenario.seed, cm_height_wl=scenario.deck.cm_height_wl_m)
-    airwake = Airwake.from_config(scenario.airwake, deck, scenario.carrier.speed_mps, scenario.seed,
-                                  pitch=carrier.pitch_amplitude_frequency())
-    return deck, carrier, airwake
+    """The scenario's deck, carrier motion and airwake, wired as a run wires them (the steppers' builders)."""
+    from skijump.sim.steppers import build_airwake, build_carrier_motion, build_deck
+
+    deck, carrier = build_deck(scenario), build_carrier_motion(scenario)
+    return deck, carrier, build_airwake(scenario, deck, carrier)
 
 
 def _deck_profile(deck: Deck, wl_z: float, path: Path) -> Path:
