@@ -26,7 +26,6 @@ from skijump.nodes import topics
 from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, StepGate
 
-
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
 
 
