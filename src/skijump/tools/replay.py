@@ -228,18 +228,9 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m skijump.tools.replay``: the same as ``./skijump replay``."""
-    from skijump.errors import SkijumpError
+    from skijump.cli import main as cli_main
 
-    p = argparse.ArgumentParser(prog="skijump replay", description="Republish a run's bag on ROS 2.")
-    add_replay_arguments(p)
-    args = p.parse_args(argv)
-    try:
-        return cmd_replay(args)
-    except SkijumpError as exc:
-        print(f"skijump: error: {exc}", file=sys.stderr)
-        return 2 if isinstance(exc, ConfigError) else 1
-    except KeyboardInterrupt:
-        return 130
+    return cli_main(["replay", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":
