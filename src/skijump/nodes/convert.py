@@ -7,8 +7,6 @@ matrices are rebuilt from the Euler angles with the same function the models use
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, Quaternion, Vector3
@@ -26,7 +24,7 @@ from skijump_interfaces.msg import LaunchCommand as LaunchCommandMsg
 from skijump_interfaces.msg import LsoStatus as LsoStatusMsg
 from skijump_interfaces.msg import PilotInput as PilotInputMsg
 
-from skijump.models.frames import euler_to_matrix
+from skijump.models.frames import euler_to_matrix, matrix_to_quat
 from skijump.models.states import (
     GEAR_NAMES,
     LAUNCH_ACTIONS,
@@ -71,11 +69,8 @@ def _a(v) -> np.ndarray:
 
 def _quat(R: np.ndarray) -> Quaternion:
     """Unit quaternion of a rotation matrix (for display tools; models use the Euler angles)."""
-    w = math.sqrt(max(0.0, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2.0
-    x = math.copysign(math.sqrt(max(0.0, 1.0 + R[0, 0] - R[1, 1] - R[2, 2])) / 2.0, R[2, 1] - R[1, 2])
-    y = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] + R[1, 1] - R[2, 2])) / 2.0, R[0, 2] - R[2, 0])
-    z = math.copysign(math.sqrt(max(0.0, 1.0 - R[0, 0] - R[1, 1] + R[2, 2])) / 2.0, R[1, 0] - R[0, 1])
-    return Quaternion(x=x, y=y, z=z, w=w)
+    w, x, y, z = matrix_to_quat(R)
+    return Quaternion(x=float(x), y=float(y), z=float(z), w=float(w))
 
 
 def _header(msg, t: float, frame: str) -> None:
