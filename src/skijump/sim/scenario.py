@@ -94,21 +94,15 @@ CLOCK = Section(
 
 
 @cache
-def _model_spec(key: str) -> Spec | None:
+def _model_spec(key: str) -> Spec:
     module, attr = MODEL_SECTIONS[key].split(":")
-    try:
-        mod = importlib.import_module(module)
-    except ModuleNotFoundError as exc:
-        if exc.name == module:
-            return None  # model not part of this build yet
-        raise
-    spec: Spec = getattr(mod, attr)
+    spec: Spec = getattr(importlib.import_module(module), attr)
     return spec
 
 
 @cache
 def scenario_spec() -> Section:
-    """The whole scenario schema (model sections included where their modules exist)."""
+    """The whole scenario schema, model sections included."""
     fields: dict[str, Spec] = {
         "name": NodeName(doc="scenario identifier"),
         "description": Text(default="-", max_len=4000),
@@ -118,9 +112,7 @@ def scenario_spec() -> Section:
         "nodes": ListOf(NODE, min_len=1, max_len=64, doc="lockstep participants"),
     }
     for key in MODEL_SECTIONS:
-        spec = _model_spec(key)
-        if spec is not None:
-            fields[key] = spec
+        fields[key] = _model_spec(key)
     return Section("scenario", fields)
 
 
