@@ -169,24 +169,34 @@ def _fmt(x: float) -> str:
 
 @dataclass(frozen=True)
 class Vector(Spec):
-    """A fixed-length list of numbers, each in ``[lo, hi]``, in ``unit``."""
+    """A list of numbers, each in ``[lo, hi]``, in ``unit``: of exactly ``length`` items, or, with
+    ``length=None`` (a table column), of ``min_len`` to ``max_len`` items."""
 
-    length: int
+    length: int | None
     unit: str
     lo: float = -math.inf
     hi: float = math.inf
     default: Any = REQUIRED
     doc: str = ""
+    min_len: int = 2
+    max_len: int = 1000
 
     def validate(self, value: Any, path: str) -> tuple[float, ...]:
         value = _unwrap_number(value, self.unit, path)
-        if not isinstance(value, list | tuple) or len(value) != self.length:
-            raise ConfigError(path, f"{value!r} is not a list of {self.length} numbers; expected {self.describe()}")
+        if not isinstance(value, list | tuple) or not self._size_ok(len(value)):
+            raise ConfigError(path, f"{_short(value)} is not a {self._size()}; expected {self.describe()}")
         item = Number(self.unit, self.lo, self.hi)
         return tuple(item.validate(v, _join(path, i)) for i, v in enumerate(value))
 
+    def _size_ok(self, n: int) -> bool:
+        return n == self.length if self.length is not None else self.min_len <= n <= self.max_len
+
+    def _size(self) -> str:
+        n = self.length if self.length is not None else f"{self.min_len} to {self.max_len}"
+        return f"list of {n} numbers"
+
     def describe(self) -> str:
-        return f"list of {self.length} numbers in [{_fmt(self.lo)}, {_fmt(self.hi)}] {self.unit}"
+        return f"{self._size()} in [{_fmt(self.lo)}, {_fmt(self.hi)}] {self.unit}"
 
 
 @dataclass(frozen=True)

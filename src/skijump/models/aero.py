@@ -33,32 +33,40 @@ the effect vanishes at the lip (the sea is ~20 m below it, h/b > 1); k_CL and k_
 against h/b (``data/ground_effect.yaml``: JSBSim F-16 lift factor, Wieselsberger/JSBSim-737 induced
 drag factor).
 
+Tables may have any number of rows (at least 2); the columns of one table must have equal lengths.
+
 Thrust (``Engine``): total thrust of both engines against Mach from the DCS Su-33 table (datasheet
 section 1.1), throttle 0..1 mapped linearly to 0..T_max (military) up to ``throttle_mil`` and on to
 T_ab (full afterburner) at 1; times ``thrust_scale`` (installation); along the thrust line (angle
 ``alpha_t`` to x_B, in the x-z plane) through the nozzle point, whose offset below the c.m. gives
 the nose-up moment at the holdback.
+
+Compiled core: the tables are packed into arrays (:class:`AeroTables`) and the formulas above are the
+compiled functions ``aero_forces``, ``aero_coefficients``, ``ground_effect_factors``, ``engine_thrust``
+and ``engine_force_moment`` (:mod:`skijump.compiled`); the classes below hold the arrays and call them.
 """
 
 from __future__ import annotations
 
 import math
-from bisect import bisect_right
+from typing import NamedTuple
 
+import numpy as np
+
+from skijump.compiled import kernel
 from skijump.errors import ConfigError
 from skijump.params import Flag, Number, Section, Vector
 
-N_ALPHA = 10
 AERO_SPEC = Section(
     "aerodynamic coefficients against angle of attack (F-14A wind-tunnel tables)",
     {
-        "alpha_deg": Vector(N_ALPHA, "deg", -90.0, 90.0, doc="angle-of-attack grid, increasing"),
-        "cl": Vector(N_ALPHA, "-", doc="CL at zero stabilator"),
-        "cd": Vector(N_ALPHA, "-", doc="CD at zero stabilator"),
-        "cm": Vector(N_ALPHA, "-", doc="Cm at zero stabilator (about the reference c.m.)"),
-        "cmq": Vector(N_ALPHA, "-", doc="pitch damping Cmq per c q/(2V)"),
-        "cm_ds_per_deg": Vector(N_ALPHA, "1/deg", doc="stabilator effectiveness dCm/d(d_s)"),
-        "cl_ds_per_deg": Vector(N_ALPHA, "1/deg", doc="stabilator lift dCL/d(d_s)"),
+        "alpha_deg": Vector(None, "deg", -90.0, 90.0, doc="angle-of-attack grid, increasing"),
+        "cl": Vector(None, "-", doc="CL at zero stabilator"),
+        "cd": Vector(None, "-", doc="CD at zero stabilator"),
+        "cm": Vector(None, "-", doc="Cm at zero stabilator (about the reference c.m.)"),
+        "cmq": Vector(None, "-", doc="pitch damping Cmq per c q/(2V)"),
+        "cm_ds_per_deg": Vector(None, "1/deg", doc="stabilator effectiveness dCm/d(d_s)"),
+        "cl_ds_per_deg": Vector(None, "1/deg", doc="stabilator lift dCL/d(d_s)"),
         "moment_ref_aft_chords": Number("-", -0.5, 0.5, doc="moment reference of the Cm tables aft of the c.m., in chords"),
         "oswald_e": Number("-", 0.3, 1.0, doc="span efficiency e (induced part of CD for ground effect)"),
         "cd_gear": Number("-", 0.0, 0.1, doc="gear-down drag increment"),
@@ -76,26 +84,25 @@ AERO_SPEC = Section(
     },
     data_file="f14a_aero.yaml",
 )
+AERO_COLUMNS = ("cl", "cd", "cm", "cmq", "cm_ds_per_deg", "cl_ds_per_deg")
 
-N_GE = 12
 GROUND_EFFECT_SPEC = Section(
     "ground effect factors against wing height / span",
     {
         "enabled": Flag(default=True),
-        "h_over_b": Vector(N_GE, "-", 0.0, 10.0, doc="grid of h/b, increasing"),
-        "k_cl": Vector(N_GE, "-", 0.5, 2.0, doc="lift factor CL_IGE/CL_OGE"),
-        "k_cdi": Vector(N_GE, "-", 0.0, 1.0, doc="induced-drag factor CDi_IGE/CDi_OGE"),
+        "h_over_b": Vector(None, "-", 0.0, 10.0, doc="grid of h/b, increasing"),
+        "k_cl": Vector(None, "-", 0.5, 2.0, doc="lift factor CL_IGE/CL_OGE"),
+        "k_cdi": Vector(None, "-", 0.0, 1.0, doc="induced-drag factor CDi_IGE/CDi_OGE"),
     },
     data_file="ground_effect.yaml",
 )
 
-N_MACH = 5
 ENGINE_SPEC = Section(
     "engines (both), thrust against Mach",
     {
-        "mach": Vector(N_MACH, "-", 0.0, 3.0, doc="Mach grid, increasing"),
-        "thrust_max_n": Vector(N_MACH, "N", 0.0, 1e7, doc="total military (MAX) thrust"),
-        "thrust_ab_n": Vector(N_MACH, "N", 0.0, 1e7, doc="total full-afterburner thrust"),
+        "mach": Vector(None, "-", 0.0, 3.0, doc="Mach grid, increasing"),
+        "thrust_max_n": Vector(None, "N", 0.0, 1e7, doc="total military (MAX) thrust"),
+        "thrust_ab_n": Vector(None, "N", 0.0, 1e7, doc="total full-afterburner thrust"),
         "throttle_mil": Number("-", 0.05, 0.95, doc="throttle position of military power"),
         "thrust_scale": Number("-", 0.5, 1.2, default=1.0, doc="installed / table thrust"),
         "nozzle_x_m": Number("m", -20.0, 20.0, doc="thrust point x_B"),
@@ -107,131 +114,207 @@ ENGINE_SPEC = Section(
 )
 
 
-def _increasing(v: tuple[float, ...], path: str) -> list[float]:
+def _grid(v: tuple[float, ...], path: str) -> np.ndarray:
     if any(b <= a for a, b in zip(v, v[1:], strict=False)):
         raise ConfigError(path, "grid must be strictly increasing")
-    return list(v)
+    return np.array(v, dtype=float)
 
 
-def _bracket(grid: list[float], x: float) -> tuple[int, float]:
+def _columns(cfg, grid: str, names: tuple[str, ...], path: str) -> np.ndarray:
+    """The table's columns ``names`` as an (n, k) array, each as long as the grid."""
+    n = len(cfg[grid])
+    for name in names:
+        if len(cfg[name]) != n:
+            raise ConfigError(f"{path}.{name}", f"has {len(cfg[name])} values; the grid {grid} has {n}")
+    return np.ascontiguousarray(np.column_stack([np.asarray(cfg[name], dtype=float) for name in names]))
+
+
+# -- scalar parameters of the compiled functions (indices into AeroTables.scalars / EngineTables.scalars)
+(A_S, A_B, A_C, A_K, A_DCL, A_DCD, A_CYB, A_CLB, A_CLP, A_CLDA, A_CNB, A_CNR, A_VMIN, A_DREF, A_GE_ON) = range(15)
+(E_MIL, E_SCALE, E_X, E_Z, E_COS, E_SIN, E_SOUND) = range(7)
+
+
+class AeroTables(NamedTuple):
+    """Arrays of the aerodynamic model: scalars (A_* indices), alpha grid (rad) and its rows
+    (CL, CD, Cm, Cmq, Cm_ds /rad, CL_ds /rad), ground-effect grid (h/b) and rows (k_CL, k_CDi)."""
+
+    scalars: np.ndarray
+    alpha: np.ndarray
+    rows: np.ndarray
+    ge_grid: np.ndarray
+    ge_rows: np.ndarray
+
+
+class EngineTables(NamedTuple):
+    """Arrays of the engine model: scalars (E_* indices), Mach grid, rows (T_max, T_ab) in N."""
+
+    scalars: np.ndarray
+    mach: np.ndarray
+    rows: np.ndarray
+
+
+def aero_tables(cfg, ge_cfg, wing_area: float, span: float, chord: float) -> AeroTables:
+    """Pack the validated aero and ground-effect sections (module docstring) for the compiled core."""
+    alpha = np.radians(_grid(cfg.alpha_deg, "aero.alpha_deg"))
+    rows = _columns(cfg, "alpha_deg", AERO_COLUMNS, "aero")
+    rows[:, 4:6] *= 180.0 / math.pi  # control derivatives per rad
+    flaps = cfg.flaps_down
+    sc = np.zeros(15)
+    sc[A_S], sc[A_B], sc[A_C] = wing_area, span, chord
+    sc[A_K] = 1.0 / (math.pi * cfg.oswald_e * span * span / wing_area)
+    sc[A_DCL] = cfg.cl_flap if flaps else 0.0
+    sc[A_DCD] = cfg.cd_gear + (cfg.cd_flap if flaps else 0.0)
+    sc[A_CYB], sc[A_CLB], sc[A_CLP], sc[A_CLDA] = cfg.cy_beta, cfg.cl_beta, cfg.cl_p, cfg.cl_da
+    sc[A_CNB], sc[A_CNR] = cfg.cn_beta, cfg.cn_r
+    sc[A_VMIN] = cfg.min_airspeed_m_s
+    sc[A_DREF] = cfg.moment_ref_aft_chords * chord  # m, reference point aft of the c.m.
+    sc[A_GE_ON] = 1.0 if ge_cfg.enabled else 0.0
+    ge_grid = _grid(ge_cfg.h_over_b, "ground_effect.h_over_b")
+    ge_rows = _columns(ge_cfg, "h_over_b", ("k_cl", "k_cdi"), "ground_effect")
+    return AeroTables(sc, alpha, rows, ge_grid, ge_rows)
+
+
+def engine_tables(cfg) -> EngineTables:
+    mach = _grid(cfg.mach, "aircraft.engine.mach")
+    rows = _columns(cfg, "mach", ("thrust_max_n", "thrust_ab_n"), "aircraft.engine")
+    a = math.radians(cfg.thrust_angle_deg)
+    sc = np.array([cfg.throttle_mil, cfg.thrust_scale, cfg.nozzle_x_m, cfg.nozzle_z_m, math.cos(a), math.sin(a),
+                   cfg.speed_of_sound_m_s])
+    return EngineTables(sc, mach, rows)
+
+
+# -- compiled formulas ---------------------------------------------------------------------------------
+
+
+@kernel
+def bracket(grid, x):
     """Index i and weight f with x = (1-f) grid[i] + f grid[i+1], clamped to the grid's ends."""
-    n = len(grid)
+    n = grid.shape[0]
     if x <= grid[0]:
         return 0, 0.0
-    if x >= grid[-1]:
+    if x >= grid[n - 1]:
         return n - 2, 1.0
-    i = bisect_right(grid, x) - 1
+    i = 0
+    while grid[i + 1] <= x:
+        i += 1
     return i, (x - grid[i]) / (grid[i + 1] - grid[i])
 
 
-class GroundEffect:
-    """k_CL(h/b), k_CDi(h/b) by linear interpolation, 1 beyond the table (datasheet section 6)."""
+@kernel
+def ground_effect_factors(T, h_over_b):
+    """(k_CL, k_CDi) at h/b (nan, beyond the table or disabled: out of ground effect, (1, 1))."""
+    g = T.ge_grid
+    if T.scalars[A_GE_ON] == 0.0 or not h_over_b < g[g.shape[0] - 1]:  # also catches nan
+        return 1.0, 1.0
+    i, f = bracket(g, max(h_over_b, 0.0))
+    r = T.ge_rows
+    w = 1.0 - f
+    return w * r[i, 0] + f * r[i + 1, 0], w * r[i, 1] + f * r[i + 1, 1]
 
-    def __init__(self, hb: list[float], k_cl: list[float], k_cdi: list[float], enabled: bool = True) -> None:
-        self.hb, self.k_cl, self.k_cdi, self.enabled = hb, k_cl, k_cdi, enabled
 
-    @classmethod
-    def from_config(cls, cfg) -> GroundEffect:
-        return cls(_increasing(cfg.h_over_b, "ground_effect.h_over_b"), list(cfg.k_cl), list(cfg.k_cdi), cfg.enabled)
+@kernel
+def aero_coefficients(T, alpha, d_s, qhat, h_over_b):
+    """(CL, CD, Cm) at alpha (rad), stabilator d_s (rad), qhat = c q/(2V), h/b."""
+    i, f = bracket(T.alpha, alpha)
+    a = T.rows[i]
+    b = T.rows[i + 1]
+    g = 1.0 - f
+    cl0 = g * a[0] + f * b[0]
+    cd0 = g * a[1] + f * b[1]
+    cm0 = g * a[2] + f * b[2]
+    cmq = g * a[3] + f * b[3]
+    cmds = g * a[4] + f * b[4]
+    clds = g * a[5] + f * b[5]
+    cl_oge = cl0 + clds * d_s
+    kcl, kcdi = ground_effect_factors(T, h_over_b)
+    s = T.scalars
+    CL = kcl * cl_oge + s[A_DCL]
+    CD = cd0 + s[A_DCD] - (1.0 - kcdi) * s[A_K] * cl_oge * cl_oge
+    Cm = cm0 + cmds * d_s + cmq * qhat
+    return CL, CD, Cm
 
-    def factors(self, h_over_b: float) -> tuple[float, float]:
-        """(k_CL, k_CDi) at h/b (nan or beyond the table: out of ground effect, (1, 1))."""
-        if not self.enabled or not h_over_b < self.hb[-1]:  # also catches nan
-            return 1.0, 1.0
-        i, f = _bracket(self.hb, max(h_over_b, 0.0))
-        g = 1.0 - f
-        return g * self.k_cl[i] + f * self.k_cl[i + 1], g * self.k_cdi[i] + f * self.k_cdi[i + 1]
+
+@kernel
+def aero_forces(T, u, v, w, p, q, r, rho, h_over_b, d_s, d_a):
+    """(Fx, Fy, Fz, Mx, My, Mz) in B (N, N m), then (V, alpha, beta, CL, CD)."""
+    s = T.scalars
+    v_min = s[A_VMIN]
+    V = math.sqrt(u * u + v * v + w * w)
+    Vc = V if v_min < V else v_min
+    alpha = math.atan2(w, u) if v_min < V else 0.0
+    beta = math.asin(max(-1.0, min(1.0, v / Vc))) if v_min < V else 0.0
+    S, b, c = s[A_S], s[A_B], s[A_C]
+    CL, CD, Cm = aero_coefficients(T, alpha, d_s, c * q / (2.0 * Vc), h_over_b)
+    qS = 0.5 * rho * V * V * S
+    L, D, Y = qS * CL, qS * CD, qS * s[A_CYB] * beta
+    sa, ca = math.sin(alpha), math.cos(alpha)
+    if V > 0.0:
+        dx, dy, dz = u / V, v / V, w / V
+    else:
+        dx, dy, dz = 1.0, 0.0, 0.0
+    Fx = L * sa - D * dx
+    Fy = -D * dy + Y
+    Fz = -L * ca - D * dz
+    hb = b / (2.0 * Vc)
+    Mx = qS * b * (s[A_CLB] * beta + s[A_CLP] * hb * p + s[A_CLDA] * d_a)
+    My = qS * c * Cm + s[A_DREF] * Fz  # transfer from the table's reference to the c.m.
+    Mz = qS * b * (s[A_CNB] * beta + s[A_CNR] * hb * r)
+    return Fx, Fy, Fz, Mx, My, Mz, V, alpha, beta, CL, CD
+
+
+@kernel
+def engine_thrust(E, airspeed, throttle):
+    """Total thrust (N) at airspeed (m/s) and throttle in [0, 1] (1 = full afterburner)."""
+    s = E.scalars
+    i, f = bracket(E.mach, airspeed / s[E_SOUND])
+    r = E.rows
+    tmax = (1.0 - f) * r[i, 0] + f * r[i + 1, 0]
+    t_mil = s[E_MIL]
+    if throttle <= t_mil:
+        return s[E_SCALE] * tmax * max(throttle, 0.0) / t_mil
+    tab = (1.0 - f) * r[i, 1] + f * r[i + 1, 1]
+    return s[E_SCALE] * (tmax + (min(throttle, 1.0) - t_mil) / (1.0 - t_mil) * (tab - tmax))
+
+
+@kernel
+def engine_force_moment(E, T):
+    """(Fx, Fz, My) in B for thrust T along the thrust line through the nozzle point (Fy, Mx, Mz = 0)."""
+    s = E.scalars
+    Fx, Fz = T * s[E_COS], -T * s[E_SIN]
+    return Fx, Fz, s[E_Z] * Fx - s[E_X] * Fz
+
+
+# -- objects over the arrays (analysis, tests) ---------------------------------------------------------
 
 
 class Aerodynamics:
     """Forces and moments in B from the air-relative velocity, body rates and controls."""
 
-    def __init__(self, cfg, wing_area: float, span: float, chord: float, ground_effect: GroundEffect) -> None:
-        self.alpha = [math.radians(a) for a in _increasing(cfg.alpha_deg, "aero.alpha_deg")]
-        per_rad = 180.0 / math.pi
-        # rows per alpha: (CL, CD, Cm, Cmq, Cm_ds, CL_ds), control derivatives per rad
-        self.rows = [
-            (cfg.cl[i], cfg.cd[i], cfg.cm[i], cfg.cmq[i], cfg.cm_ds_per_deg[i] * per_rad, cfg.cl_ds_per_deg[i] * per_rad)
-            for i in range(N_ALPHA)
-        ]
-        self.S, self.b, self.c = wing_area, span, chord
-        self.K = 1.0 / (math.pi * cfg.oswald_e * span * span / wing_area)
-        flaps = cfg.flaps_down
-        self.dCL = cfg.cl_flap if flaps else 0.0
-        self.dCD = cfg.cd_gear + (cfg.cd_flap if flaps else 0.0)
-        self.cy_b, self.cl_b, self.cl_p, self.cl_da = cfg.cy_beta, cfg.cl_beta, cfg.cl_p, cfg.cl_da
-        self.cn_b, self.cn_r = cfg.cn_beta, cfg.cn_r
-        self.v_min = cfg.min_airspeed_m_s
-        self.ge = ground_effect
-        self.d_ref = cfg.moment_ref_aft_chords * chord  # m, reference point aft of the c.m.
+    def __init__(self, cfg, ge_cfg, wing_area: float, span: float, chord: float) -> None:
+        self.tables = aero_tables(cfg, ge_cfg, wing_area, span, chord)
 
     def coefficients(self, alpha: float, d_s: float, qhat: float, h_over_b: float) -> tuple[float, float, float]:
         """(CL, CD, Cm) at alpha (rad), stabilator d_s (rad), qhat = c q/(2V), h/b."""
-        i, f = _bracket(self.alpha, alpha)
-        a, b = self.rows[i], self.rows[i + 1]
-        g = 1.0 - f
-        cl0 = g * a[0] + f * b[0]
-        cd0 = g * a[1] + f * b[1]
-        cm0 = g * a[2] + f * b[2]
-        cmq = g * a[3] + f * b[3]
-        cmds = g * a[4] + f * b[4]
-        clds = g * a[5] + f * b[5]
-        cl_oge = cl0 + clds * d_s
-        kcl, kcdi = self.ge.factors(h_over_b)
-        CL = kcl * cl_oge + self.dCL
-        CD = cd0 + self.dCD - (1.0 - kcdi) * self.K * cl_oge * cl_oge
-        Cm = cm0 + cmds * d_s + cmq * qhat
-        return CL, CD, Cm
+        return aero_coefficients(self.tables, alpha, d_s, qhat, h_over_b)  # type: ignore[no-any-return]
+
+    def ground_effect(self, h_over_b: float) -> tuple[float, float]:
+        """(k_CL, k_CDi) at h/b."""
+        return ground_effect_factors(self.tables, h_over_b)  # type: ignore[no-any-return]
 
     def forces(self, u: float, v: float, w: float, p: float, q: float, r: float, rho: float,
                h_over_b: float, d_s: float, d_a: float) -> tuple[float, ...]:
         """(Fx, Fy, Fz, Mx, My, Mz) in B (N, N m), then (V, alpha, beta, CL, CD)."""
-        V = math.sqrt(u * u + v * v + w * w)
-        Vc = V if self.v_min < V else self.v_min
-        alpha = math.atan2(w, u) if self.v_min < V else 0.0
-        beta = math.asin(max(-1.0, min(1.0, v / Vc))) if self.v_min < V else 0.0
-        CL, CD, Cm = self.coefficients(alpha, d_s, self.c * q / (2.0 * Vc), h_over_b)
-        qS = 0.5 * rho * V * V * self.S
-        L, D, Y = qS * CL, qS * CD, qS * self.cy_b * beta
-        sa, ca = math.sin(alpha), math.cos(alpha)
-        if V > 0.0:
-            dx, dy, dz = u / V, v / V, w / V
-        else:
-            dx, dy, dz = 1.0, 0.0, 0.0
-        Fx = L * sa - D * dx
-        Fy = -D * dy + Y
-        Fz = -L * ca - D * dz
-        hb = self.b / (2.0 * Vc)
-        Mx = qS * self.b * (self.cl_b * beta + self.cl_p * hb * p + self.cl_da * d_a)
-        My = qS * self.c * Cm + self.d_ref * Fz  # transfer from the table's reference to the c.m.
-        Mz = qS * self.b * (self.cn_b * beta + self.cn_r * hb * r)
-        return Fx, Fy, Fz, Mx, My, Mz, V, alpha, beta, CL, CD
+        return aero_forces(self.tables, u, v, w, p, q, r, rho, h_over_b, d_s, d_a)  # type: ignore[no-any-return]
 
 
 class Engine:
     """Total thrust (N) against Mach and throttle, and its line in B (module docstring)."""
 
     def __init__(self, cfg) -> None:
-        self.mach = _increasing(cfg.mach, "aircraft.engine.mach")
-        self.t_max = list(cfg.thrust_max_n)
-        self.t_ab = list(cfg.thrust_ab_n)
-        self.t_mil = cfg.throttle_mil
-        self.scale = cfg.thrust_scale
-        self.x, self.z = cfg.nozzle_x_m, cfg.nozzle_z_m
-        a = math.radians(cfg.thrust_angle_deg)
-        self.cos_t, self.sin_t = math.cos(a), math.sin(a)
-        self.a_sound = cfg.speed_of_sound_m_s
+        self.tables = engine_tables(cfg)
 
     def thrust(self, airspeed: float, throttle: float) -> float:
-        """Total thrust (N) at airspeed (m/s) and throttle in [0, 1] (1 = full afterburner)."""
-        i, f = _bracket(self.mach, airspeed / self.a_sound)
-        tmax = (1.0 - f) * self.t_max[i] + f * self.t_max[i + 1]
-        if throttle <= self.t_mil:
-            return self.scale * tmax * max(throttle, 0.0) / self.t_mil
-        tab = (1.0 - f) * self.t_ab[i] + f * self.t_ab[i + 1]
-        return self.scale * (tmax + (min(throttle, 1.0) - self.t_mil) / (1.0 - self.t_mil) * (tab - tmax))
+        return float(engine_thrust(self.tables, airspeed, throttle))
 
-    def force_moment(self, T: float) -> tuple[float, float, float, float]:
-        """(Fx, Fz, My) in B for thrust T along the thrust line through the nozzle point (Fy, Mx, Mz = 0)."""
-        Fx, Fz = T * self.cos_t, -T * self.sin_t
-        return Fx, Fz, self.z * Fx - self.x * Fz
+    def force_moment(self, T: float) -> tuple[float, float, float]:
+        return engine_force_moment(self.tables, T)  # type: ignore[no-any-return]

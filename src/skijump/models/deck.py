@@ -28,7 +28,11 @@ solution of (x - x_a) + (z_S(x) - z_a) z_S'(x) = 0. The profile ends are edges: 
 
 Units: m, rad. Reference: Wang, Wang & Qu (2013) eqs. (1)-(3) (theta_di, r_i); numbers in
 ``data/deck_kuznetsov.yaml`` with sources (physics datasheet section 3).
-Hot path (``surface_z``, ``slope``, ``tyre_contact``): scalar floats and :mod:`math` only.
+Compiled core: the deck is one array of floats (:meth:`Deck.array`, entries named by the ``D_*``
+indices) and the profile, surface and contact formulas are compiled functions (``deck_*``,
+``profile_*``) called by the aircraft kernel and by :class:`Deck`'s methods alike. A profile is a
+``kind`` code of those functions: a new profile adds a :class:`RampProfile` subclass with its own
+``KIND`` and its three formulas in ``profile_height`` / ``profile_slope`` / ``profile_curvature``.
 """
 
 from __future__ import annotations
@@ -36,54 +40,100 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
+from skijump.compiled import kernel
 from skijump.errors import ConfigError
 from skijump.params import Choice, Number, Section
 
 # ---------------------------------------------------------------------------------------------
 # Ramp profiles: height p(u) above the flat deck at horizontal distance u from the ramp entry.
 
+KIND_CIRCULAR, KIND_CUBIC = 0.0, 1.0
+
+
+@kernel
+def profile_height(kind, c, u):
+    """p(u), m; ``c`` is the profile's constant (circular: radius R; cubic: tan(theta_e)/(3 L^2))."""
+    if kind == KIND_CIRCULAR:
+        return c - math.sqrt(c * c - u * u)
+    return c * u * u * u
+
+
+@kernel
+def profile_slope(kind, c, u):
+    """dp/du."""
+    if kind == KIND_CIRCULAR:
+        return u / math.sqrt(c * c - u * u)
+    return 3.0 * c * u * u
+
+
+@kernel
+def profile_curvature(kind, c, u):
+    """d2p/du2."""
+    if kind == KIND_CIRCULAR:
+        s = c * c - u * u
+        return c * c / (s * math.sqrt(s))
+    return 6.0 * c * u
+
+
+@kernel
+def profile_foot(kind, c, length, exit_angle, ua, ha):
+    """u in [0, L] of the profile point nearest (ua, ha) (up-positive height coordinates)."""
+    if kind == KIND_CIRCULAR:
+        # closed form: the nearest point lies on the ray from the centre (0, R) through the axle
+        phi = math.atan2(ua, c - ha)  # angle from the downward vertical through the centre
+        if phi <= 0.0:
+            return 0.0
+        if phi >= exit_angle:
+            return length
+        return c * math.sin(phi)
+    # Newton on the normality condition (u - ua) + (p - ha) p' = 0
+    u = min(max(ua, 0.0), length)
+    for _ in range(20):
+        p = profile_height(kind, c, u)
+        dp = profile_slope(kind, c, u)
+        g = (u - ua) + (p - ha) * dp
+        dg = 1.0 + dp * dp + (p - ha) * profile_curvature(kind, c, u)
+        if dg <= 0.0:  # beyond the centre of curvature: fall back to a gradient step
+            dg = 1.0 + dp * dp
+        u_new = min(max(u - g / dg, 0.0), length)
+        if abs(u_new - u) < 1e-12:
+            return u_new
+        u = u_new
+    return u
+
 
 class RampProfile:
     """A ramp profile on u in [0, length]; p(0) = p'(0) = 0 (tangent to the flat deck).
 
-    Subclasses give ``height(u)``, ``dheight(u)`` (dp/du) and ``ddheight(u)``; ``foot(ua, ha)``
-    returns the u of the profile point nearest (ua, ha) (up-positive height coordinates), which the
-    base class finds by Newton's method and subclasses may solve in closed form.
+    ``KIND`` selects the compiled formulas; ``constant`` is their parameter ``c``.
     """
 
+    KIND: float
     length: float  # horizontal length L, m
     exit_angle: float  # theta_e, rad
     lip_height: float  # p(L), m
+    constant: float
 
-    def height(self, u: float) -> float:  # pragma: no cover - abstract
-        raise NotImplementedError
+    def height(self, u: float) -> float:
+        return float(profile_height(self.KIND, self.constant, u))
 
-    def dheight(self, u: float) -> float:  # pragma: no cover - abstract
-        raise NotImplementedError
+    def dheight(self, u: float) -> float:
+        return float(profile_slope(self.KIND, self.constant, u))
 
-    def ddheight(self, u: float) -> float:  # pragma: no cover - abstract
-        raise NotImplementedError
+    def ddheight(self, u: float) -> float:
+        return float(profile_curvature(self.KIND, self.constant, u))
 
     def foot(self, ua: float, ha: float) -> float:
-        """u in [0, L] of the nearest profile point to (ua, ha): Newton on the normality condition."""
-        u = min(max(ua, 0.0), self.length)
-        for _ in range(20):
-            p = self.height(u)
-            dp = self.dheight(u)
-            g = (u - ua) + (p - ha) * dp
-            dg = 1.0 + dp * dp + (p - ha) * self.ddheight(u)
-            if dg <= 0.0:  # beyond the centre of curvature: fall back to a gradient step
-                dg = 1.0 + dp * dp
-            step = g / dg
-            u_new = min(max(u - step, 0.0), self.length)
-            if abs(u_new - u) < 1e-12:
-                return u_new
-            u = u_new
-        return u
+        """u in [0, L] of the nearest profile point to (ua, ha)."""
+        return float(profile_foot(self.KIND, self.constant, self.length, self.exit_angle, ua, ha))
 
 
 class CircularRamp(RampProfile):
     """Circular arc of radius R tangent to the flat deck at the entry."""
+
+    KIND = KIND_CIRCULAR
 
     def __init__(self, length: float, exit_angle: float, measure: str) -> None:
         if measure == "arc":
@@ -93,50 +143,21 @@ class CircularRamp(RampProfile):
         self.exit_angle = exit_angle
         self.length = self.radius * math.sin(exit_angle)
         self.lip_height = self.radius * (1.0 - math.cos(exit_angle))
-
-    def height(self, u: float) -> float:
-        R = self.radius
-        return R - math.sqrt(R * R - u * u)
-
-    def dheight(self, u: float) -> float:
-        R = self.radius
-        return u / math.sqrt(R * R - u * u)
-
-    def ddheight(self, u: float) -> float:
-        R = self.radius
-        s = R * R - u * u
-        return R * R / (s * math.sqrt(s))
-
-    def foot(self, ua: float, ha: float) -> float:
-        # Closed form: the nearest point lies on the ray from the centre (0, R) through the axle.
-        R = self.radius
-        phi = math.atan2(ua, R - ha)  # angle from the downward vertical through the centre
-        if phi <= 0.0:
-            return 0.0
-        if phi >= self.exit_angle:
-            return self.length
-        return R * math.sin(phi)
+        self.constant = self.radius
 
 
 class CubicRamp(RampProfile):
     """Curvature rising linearly from 0 at the entry: p(u) = tan(theta_e) u^3 / (3 L^2)."""
+
+    KIND = KIND_CUBIC
 
     def __init__(self, length: float, exit_angle: float, measure: str) -> None:
         if measure == "arc":
             raise ConfigError("deck.ramp_length_measure", "'arc' is only implemented for the 'circular' profile")
         self.length = length
         self.exit_angle = exit_angle
-        self._c = math.tan(exit_angle) / (3.0 * length * length)
-        self.lip_height = self._c * length**3
-
-    def height(self, u: float) -> float:
-        return self._c * u * u * u
-
-    def dheight(self, u: float) -> float:
-        return 3.0 * self._c * u * u
-
-    def ddheight(self, u: float) -> float:
-        return 6.0 * self._c * u
+        self.constant = math.tan(exit_angle) / (3.0 * length * length)
+        self.lip_height = self.constant * length**3
 
 
 PROFILES: dict[str, type[RampProfile]] = {"circular": CircularRamp, "cubic": CubicRamp}
@@ -144,7 +165,8 @@ PROFILES: dict[str, type[RampProfile]] = {"circular": CircularRamp, "cubic": Cub
 
 
 def register_profile(name: str, cls: type[RampProfile]) -> None:
-    """Plug in another ramp profile (before building the SPEC-validated config that names it)."""
+    """Plug in another ramp profile (before building the SPEC-validated config that names it); its
+    ``KIND`` must be one the compiled ``profile_*`` functions know."""
     PROFILES[name] = cls
 
 
@@ -179,6 +201,70 @@ SPEC = Section(
 )
 
 
+# -- the deck as one array (the compiled kernel's view) -----------------------------------------------
+(D_FLAT_Z, D_LIP_X, D_ENTRY_X, D_STERN_X, D_LIP_Z, D_KIND, D_C, D_LENGTH, D_EXIT) = range(9)
+DECK_WIDTH = 9
+
+
+@kernel
+def deck_surface_z(D, x):
+    """z_S (down positive) of the deck surface at x_S, m; nan outside [stern_x, lip_x]."""
+    if x < D[D_STERN_X] or x > D[D_LIP_X]:
+        return math.nan
+    u = x - D[D_ENTRY_X]
+    if u <= 0.0:
+        return D[D_FLAT_Z]
+    return D[D_FLAT_Z] - profile_height(D[D_KIND], D[D_C], u)
+
+
+@kernel
+def deck_slope(D, x):
+    """Local deck angle theta_d at x_S (rad, bow-up positive); nan outside [stern_x, lip_x]."""
+    if x < D[D_STERN_X] or x > D[D_LIP_X]:
+        return math.nan
+    u = x - D[D_ENTRY_X]
+    if u <= 0.0:
+        return 0.0
+    return math.atan(profile_slope(D[D_KIND], D[D_C], u))
+
+
+@kernel
+def _edge_contact(ax, az, ex, ez, radius, on):
+    """Contact with a deck edge (lip or stern) treated as a point: normal from the edge to the axle."""
+    dx, dz = ax - ex, az - ez
+    d = math.hypot(dx, dz)
+    if d == 0.0:
+        return radius, ex, ez, 0.0, -1.0, on
+    return radius - d, ex, ez, dx / d, dz / d, on
+
+
+@kernel
+def deck_tyre_contact(D, axle_x, axle_z, radius):
+    """Contact of a tyre of ``radius`` (m) whose axle is at (axle_x, axle_z) in S (m):
+    (penetration, contact_x, contact_z, normal_x, normal_z, on_deck) as :class:`TyreContact`."""
+    on = D[D_STERN_X] <= axle_x <= D[D_LIP_X]
+    flat_z = D[D_FLAT_Z]
+    ha = flat_z - axle_z  # axle height above the flat deck (up positive)
+    ua = axle_x - D[D_ENTRY_X]
+    if ua <= 0.0:
+        # flat part (the ramp's nearest point is then its entry, which is also flat-deck)
+        if axle_x >= D[D_STERN_X]:
+            return radius - ha, axle_x, flat_z, 0.0, -1.0, on
+        return _edge_contact(axle_x, axle_z, D[D_STERN_X], flat_z, radius, on)
+    kind, c, length = D[D_KIND], D[D_C], D[D_LENGTH]
+    u = profile_foot(kind, c, length, D[D_EXIT], ua, ha)
+    if u >= length:  # nearest point is the lip: edge contact (same normal on the lip's normal line)
+        return _edge_contact(axle_x, axle_z, D[D_LIP_X], D[D_LIP_Z], radius, on)
+    p = profile_height(kind, c, u)
+    dp = profile_slope(kind, c, u)
+    inv = 1.0 / math.sqrt(1.0 + dp * dp)
+    nx, nz = -dp * inv, -inv  # up normal in (x, z-down)
+    cx = D[D_ENTRY_X] + u
+    cz = flat_z - p
+    dist = (axle_x - cx) * nx + (axle_z - cz) * nz
+    return radius - dist, cx, cz, nx, nz, on
+
+
 @dataclass(frozen=True, slots=True)
 class TyreContact:
     """Contact of a tyre with the deck, in the S x-z plane (z down)."""
@@ -190,22 +276,6 @@ class TyreContact:
     tangent: tuple[float, float]  # unit (x, z) along the deck toward the bow
     theta: float  # local deck angle at the contact point (bow-up > 0), rad; edges: of the tangent
     on_deck: bool  # axle over the deck (stern_x <= axle_x <= lip_x); False once past the lip/stern
-
-
-_new_contact = object.__new__
-_set = object.__setattr__
-
-
-def _make_contact(pen: float, cx: float, cz: float, nx: float, nz: float, on: bool) -> TyreContact:
-    c = _new_contact(TyreContact)
-    _set(c, "penetration", pen)
-    _set(c, "contact_x", cx)
-    _set(c, "contact_z", cz)
-    _set(c, "normal", (nx, nz))
-    _set(c, "tangent", (-nz, nx))
-    _set(c, "theta", math.atan2(-nx, -nz))
-    _set(c, "on_deck", on)
-    return c
 
 
 class Deck:
@@ -233,6 +303,8 @@ class Deck:
         for name, run in self.positions.items():
             if run > deck_length:
                 raise ConfigError(f"deck.positions.{name}", f"run {run:g} m is longer than the deck {deck_length:g} m")
+        self.array = np.array([flat_z, lip_x, self.ramp_entry_x, self.stern_x, self.lip_z, profile.KIND,
+                               profile.constant, profile.length, profile.exit_angle])
 
     @classmethod
     def from_config(cls, cfg) -> Deck:
@@ -245,21 +317,11 @@ class Deck:
 
     def surface_z(self, x: float) -> float:
         """z_S (down positive) of the deck surface at x_S, m; nan outside [stern_x, lip_x]."""
-        if x < self.stern_x or x > self.lip_x:
-            return math.nan
-        u = x - self.ramp_entry_x
-        if u <= 0.0:
-            return self.flat_z
-        return self.flat_z - self.profile.height(u)
+        return float(deck_surface_z(self.array, x))
 
     def slope(self, x: float) -> float:
         """Local deck angle theta_d at x_S (rad, bow-up positive); nan outside [stern_x, lip_x]."""
-        if x < self.stern_x or x > self.lip_x:
-            return math.nan
-        u = x - self.ramp_entry_x
-        if u <= 0.0:
-            return 0.0
-        return math.atan(self.profile.dheight(u))
+        return float(deck_slope(self.array, x))
 
     def height_above_deck(self, x: float, z: float) -> float:
         """Vertical height (m) of a point (x_S, z_S) above the deck surface below it; nan off the deck."""
@@ -277,32 +339,5 @@ class Deck:
 
     def tyre_contact(self, axle_x: float, axle_z: float, radius: float) -> TyreContact:
         """Contact of a tyre of ``radius`` (m) whose axle is at (axle_x, axle_z) in S (m)."""
-        on = self.stern_x <= axle_x <= self.lip_x
-        ha = self.flat_z - axle_z  # axle height above the flat deck (up positive)
-        ua = axle_x - self.ramp_entry_x
-        if ua <= 0.0:
-            # flat part (the ramp's nearest point is then its entry, which is also flat-deck)
-            if axle_x >= self.stern_x:
-                return _make_contact(radius - ha, axle_x, self.flat_z, 0.0, -1.0, on)
-            return self._edge(axle_x, axle_z, self.stern_x, self.flat_z, radius, on)
-        prof = self.profile
-        u = prof.foot(ua, ha)
-        p = prof.height(u)
-        if u >= prof.length:  # nearest point is the lip: edge contact (same normal on the lip's normal line)
-            return self._edge(axle_x, axle_z, self.lip_x, self.lip_z, radius, on)
-        dp = prof.dheight(u)
-        inv = 1.0 / math.sqrt(1.0 + dp * dp)
-        nx, nz = -dp * inv, -inv  # up normal in (x, z-down)
-        cx = self.ramp_entry_x + u
-        cz = self.flat_z - p
-        dist = (axle_x - cx) * nx + (axle_z - cz) * nz
-        return _make_contact(radius - dist, cx, cz, nx, nz, on)
-
-    @staticmethod
-    def _edge(ax: float, az: float, ex: float, ez: float, radius: float, on: bool) -> TyreContact:
-        """Contact with a deck edge (lip or stern) treated as a point: normal from the edge to the axle."""
-        dx, dz = ax - ex, az - ez
-        d = math.hypot(dx, dz)
-        if d == 0.0:
-            return _make_contact(radius, ex, ez, 0.0, -1.0, on)
-        return _make_contact(radius - d, ex, ez, dx / d, dz / d, on)
+        pen, cx, cz, nx, nz, on = deck_tyre_contact(self.array, axle_x, axle_z, radius)
+        return TyreContact(pen, cx, cz, (nx, nz), (-nz, nx), math.atan2(-nx, -nz), bool(on))

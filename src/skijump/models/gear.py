@@ -29,12 +29,19 @@ extension direction), the axle at full extension ``g_ext`` (B, m), the unsprung 
 Units SI; frames: strut quantities are scalars along ``e``; tyre quantities in the deck contact
 frame D_i (normal, tangent, lateral). Parameters: ``data/su33_gear_nose.yaml``,
 ``data/su33_gear_main.yaml`` (tags DOC/REC/EST as in the datasheet).
+
+Compiled core: a leg is one row of floats (:func:`leg_row`, columns named by the ``L_*`` indices);
+the formulas above are the compiled functions ``strut_*`` and ``tyre_*`` (:mod:`skijump.compiled`),
+which both the aircraft kernel and the :class:`Strut` / :class:`Tyre` objects call.
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+
+from skijump.compiled import kernel
 from skijump.params import Number, Section
 
 LEG_FIELDS = {
@@ -75,54 +82,125 @@ MAIN_SPEC = Section("main gear legs, right and left mirrored (strut + tyre)", LE
                     data_file="su33_gear_main.yaml")
 SPEC = Section("landing gear", {"nose": NOSE_SPEC, "main": MAIN_SPEC})
 
+# -- a leg as one row of floats (the compiled kernel's view) ------------------------------------------
+(L_GX, L_GY, L_GZ, L_EX, L_EY, L_EZ, L_MASS, L_MAIN,
+ L_S, L_A, L_P0, L_P0A, L_V0, L_N, L_C_COMP, L_C_REB, L_MU_S, L_MU_B, L_V_F, L_K_L, L_C_L,
+ L_R, L_K_T, L_C_T, L_MU_R, L_V_R, L_MU_Y, L_V_Y) = range(28)
+LEG_WIDTH = 28
+
+
+def leg_row(cfg, side: float, main: bool) -> np.ndarray:
+    """The row of one leg from its validated config; ``side`` +1 right, -1 left, 0 on the centreline."""
+    if cfg.gas_volume_m3 <= cfg.air_area_m2 * cfg.stroke_m:
+        from skijump.errors import ConfigError
+
+        raise ConfigError("gas_volume_m3", f"{cfg.gas_volume_m3:g} m^3 must exceed A_a*S = "
+                          f"{cfg.air_area_m2 * cfg.stroke_m:g} m^3")
+    rake = math.radians(cfg.rake_deg)
+    oil = cfg.oil_density_kg_m3 * cfg.oil_area_m2**3
+    cdo = cfg.discharge_coeff * cfg.orifice_area_m2
+    row = np.empty(LEG_WIDTH)
+    row[[L_GX, L_GY, L_GZ]] = cfg.axle_x_m, side * cfg.axle_y_m, cfg.axle_z_m
+    row[[L_EX, L_EY, L_EZ]] = math.sin(rake), 0.0, math.cos(rake)
+    row[L_MASS], row[L_MAIN] = cfg.unsprung_mass_kg, 1.0 if main else 0.0
+    row[L_S], row[L_A], row[L_P0], row[L_V0], row[L_N] = (cfg.stroke_m, cfg.air_area_m2, cfg.preload_pa,
+                                                          cfg.gas_volume_m3, cfg.polytropic_n)
+    row[L_P0A] = cfg.preload_pa * cfg.air_area_m2
+    row[L_C_COMP] = oil / (2.0 * cdo**2)
+    row[L_C_REB] = oil / (2.0 * (cdo * cfg.rebound_area_ratio) ** 2)
+    row[L_MU_S], row[L_MU_B], row[L_V_F] = cfg.seal_friction, cfg.bearing_friction, cfg.friction_velocity_m_s
+    row[L_K_L], row[L_C_L] = cfg.stop_stiffness_n_m, cfg.stop_damping_n_s_m
+    row[L_R], row[L_K_T], row[L_C_T] = cfg.tyre_radius_m, cfg.tyre_stiffness_n_m, cfg.tyre_damping_n_s_m
+    row[L_MU_R], row[L_V_R] = cfg.rolling_friction, cfg.rolling_velocity_m_s
+    row[L_MU_Y], row[L_V_Y] = cfg.side_friction, cfg.side_velocity_m_s
+    return row
+
+
+# -- compiled formulas (module docstring) --------------------------------------------------------------
+
+
+@kernel
+def strut_air(L, s):
+    """Polytropic air-spring force (N) at stroke s (clamped below 99.9 % gas compression)."""
+    V = max(L[L_V0] - L[L_A] * s, 1e-3 * L[L_V0])
+    return L[L_P0A] * (L[L_V0] / V) ** L[L_N]
+
+
+@kernel
+def strut_oil(L, sdot):
+    c = L[L_C_COMP] if sdot >= 0.0 else L[L_C_REB]
+    return c * sdot * abs(sdot)
+
+
+@kernel
+def strut_friction(L, air, sdot, side_load):
+    """Seal and bearing friction for air-spring force ``air`` (N, > 0) and side load (N)."""
+    return (L[L_MU_S] * air + L[L_MU_B] * abs(side_load)) * math.tanh(sdot / L[L_V_F])
+
+
+@kernel
+def strut_limit(L, s, sdot):
+    if s > L[L_S]:
+        return L[L_K_L] * (s - L[L_S]) + L[L_C_L] * sdot
+    if s < 0.0:
+        return L[L_K_L] * s + L[L_C_L] * sdot
+    return 0.0
+
+
+@kernel
+def strut_force(L, s, sdot, side_load):
+    """Total strut force F_s (N), positive resisting compression."""
+    air = strut_air(L, s)
+    return air + strut_oil(L, sdot) + strut_friction(L, air, sdot, side_load) + strut_limit(L, s, sdot)
+
+
+@kernel
+def tyre_normal(L, deflection, deflection_rate):
+    """N (N, >= 0) from deflection (m) and its rate (m/s); 0 when clear of the deck."""
+    if deflection <= 0.0:
+        return 0.0
+    N = L[L_K_T] * deflection + L[L_C_T] * deflection_rate
+    return N if N > 0.0 else 0.0
+
+
+@kernel
+def tyre_rolling(L, normal, v_tangent):
+    """Along-deck friction (N, along the tangent toward the bow) opposing the rolling speed."""
+    return -L[L_MU_R] * normal * math.tanh(v_tangent / L[L_V_R])
+
+
+@kernel
+def tyre_side(L, normal, v_side):
+    return -L[L_MU_Y] * normal * math.tanh(v_side / L[L_V_Y])
+
+
+# -- objects over the rows (analysis, tests, trim) -----------------------------------------------------
+
 
 class Strut:
-    """Oleo-pneumatic strut: force along its axis from stroke, rate and side load (module docstring)."""
+    """Oleo-pneumatic strut of one leg row: force along its axis from stroke, rate and side load."""
 
-    __slots__ = ("A", "S", "V0", "c_comp", "c_l", "c_reb", "k_l", "mu_b", "mu_s", "n", "p0", "p0A", "v_f")
-
-    def __init__(self, stroke: float, air_area: float, preload: float, gas_volume: float, n: float,
-                 oil_area: float, oil_density: float, cd: float, orifice: float, rebound_ratio: float,
-                 mu_seal: float, mu_bearing: float, v_friction: float, k_stop: float, c_stop: float) -> None:
-        if gas_volume <= air_area * stroke:
-            from skijump.errors import ConfigError
-            raise ConfigError("gas_volume_m3", f"{gas_volume:g} m^3 must exceed A_a*S = {air_area * stroke:g} m^3")
-        self.S, self.A, self.p0, self.V0, self.n = stroke, air_area, preload, gas_volume, n
-        self.p0A = preload * air_area
-        self.c_comp = oil_density * oil_area**3 / (2.0 * (cd * orifice) ** 2)
-        self.c_reb = oil_density * oil_area**3 / (2.0 * (cd * orifice * rebound_ratio) ** 2)
-        self.mu_s, self.mu_b, self.v_f = mu_seal, mu_bearing, v_friction
-        self.k_l, self.c_l = k_stop, c_stop
+    def __init__(self, row: np.ndarray) -> None:
+        self.row = row
+        self.S, self.A, self.p0, self.V0, self.n = (float(row[i]) for i in (L_S, L_A, L_P0, L_V0, L_N))
+        self.p0A = float(row[L_P0A])
+        self.k_l, self.c_l = float(row[L_K_L]), float(row[L_C_L])
 
     def air_force(self, s: float) -> float:
-        """Polytropic air-spring force (N) at stroke s (clamped below 99.9 % gas compression)."""
-        V = max(self.V0 - self.A * s, 1e-3 * self.V0)
-        return self.p0A * (self.V0 / V) ** self.n
+        return float(strut_air(self.row, s))
 
     def oil_force(self, sdot: float) -> float:
-        c = self.c_comp if sdot >= 0.0 else self.c_reb
-        return c * sdot * abs(sdot)
+        return float(strut_oil(self.row, sdot))
 
     def friction_force(self, s: float, sdot: float, side_load: float) -> float:
-        return (self.mu_s * abs(self.air_force(s)) + self.mu_b * abs(side_load)) * math.tanh(sdot / self.v_f)
+        return float(strut_friction(self.row, strut_air(self.row, s), sdot, side_load))
 
     def limit_force(self, s: float, sdot: float) -> float:
-        if s > self.S:
-            return self.k_l * (s - self.S) + self.c_l * sdot
-        if s < 0.0:
-            return self.k_l * s + self.c_l * sdot
-        return 0.0
+        return float(strut_limit(self.row, s, sdot))
 
     def force(self, s: float, sdot: float, side_load: float = 0.0) -> float:
         """Total strut force F_s (N), positive resisting compression."""
-        Fa = self.air_force(s)
-        c = self.c_comp if sdot >= 0.0 else self.c_reb
-        F = Fa + c * sdot * abs(sdot) + (self.mu_s * Fa + self.mu_b * abs(side_load)) * math.tanh(sdot / self.v_f)
-        if s > self.S:
-            F += self.k_l * (s - self.S) + self.c_l * sdot
-        elif s < 0.0:
-            F += self.k_l * s + self.c_l * sdot
-        return F
+        return float(strut_force(self.row, s, sdot, side_load))
 
     def static_stroke(self, load: float) -> float:
         """Stroke (m) at which the air spring alone carries ``load`` (N): the polytropic solution
@@ -140,47 +218,34 @@ class Strut:
 
 
 class Tyre:
-    """Tyre as a radial spring-damper at the deck contact, with rolling and lateral friction."""
+    """Tyre of one leg row: radial spring-damper at the deck contact, rolling and lateral friction."""
 
-    __slots__ = ("c", "k", "mu_r", "mu_y", "r", "v_r", "v_y")
-
-    def __init__(self, radius: float, k: float, c: float, mu_roll: float, v_roll: float,
-                 mu_side: float, v_side: float) -> None:
-        self.r, self.k, self.c = radius, k, c
-        self.mu_r, self.v_r, self.mu_y, self.v_y = mu_roll, v_roll, mu_side, v_side
+    def __init__(self, row: np.ndarray) -> None:
+        self.row = row
+        self.r, self.k, self.c = float(row[L_R]), float(row[L_K_T]), float(row[L_C_T])
 
     def normal_force(self, deflection: float, deflection_rate: float) -> float:
-        """N (N, >= 0) from deflection (m) and its rate (m/s); 0 when clear of the deck."""
-        if deflection <= 0.0:
-            return 0.0
-        N = self.k * deflection + self.c * deflection_rate
-        return N if N > 0.0 else 0.0
+        return float(tyre_normal(self.row, deflection, deflection_rate))
 
     def rolling_force(self, normal: float, v_tangent: float) -> float:
-        """Along-deck friction (N, along the tangent toward the bow) opposing the rolling speed."""
-        return -self.mu_r * normal * math.tanh(v_tangent / self.v_r)
+        return float(tyre_rolling(self.row, normal, v_tangent))
 
     def side_force(self, normal: float, v_side: float) -> float:
-        return -self.mu_y * normal * math.tanh(v_side / self.v_y)
+        return float(tyre_side(self.row, normal, v_side))
 
 
 class Leg:
     """One gear leg: strut axis and axle position in B, unsprung mass, strut and tyre."""
 
-    __slots__ = ("ex", "ey", "ez", "gx", "gy", "gz", "m", "name", "strut", "tyre")
-
-    def __init__(self, name: str, cfg, side: float) -> None:
+    def __init__(self, name: str, cfg, side: float, main: bool) -> None:
         self.name = name
-        rake = math.radians(cfg.rake_deg)
-        self.gx, self.gy, self.gz = cfg.axle_x_m, side * cfg.axle_y_m, cfg.axle_z_m
-        self.ex, self.ey, self.ez = math.sin(rake), 0.0, math.cos(rake)
-        self.m = cfg.unsprung_mass_kg
-        self.strut = Strut(cfg.stroke_m, cfg.air_area_m2, cfg.preload_pa, cfg.gas_volume_m3, cfg.polytropic_n,
-                           cfg.oil_area_m2, cfg.oil_density_kg_m3, cfg.discharge_coeff, cfg.orifice_area_m2,
-                           cfg.rebound_area_ratio, cfg.seal_friction, cfg.bearing_friction,
-                           cfg.friction_velocity_m_s, cfg.stop_stiffness_n_m, cfg.stop_damping_n_s_m)
-        self.tyre = Tyre(cfg.tyre_radius_m, cfg.tyre_stiffness_n_m, cfg.tyre_damping_n_s_m, cfg.rolling_friction,
-                         cfg.rolling_velocity_m_s, cfg.side_friction, cfg.side_velocity_m_s)
+        self.row = leg_row(cfg, side, main)
+        self.gx, self.gy, self.gz = (float(self.row[i]) for i in (L_GX, L_GY, L_GZ))
+        self.ex, self.ey, self.ez = (float(self.row[i]) for i in (L_EX, L_EY, L_EZ))
+        self.m = float(self.row[L_MASS])
+        self.main = main
+        self.strut = Strut(self.row)
+        self.tyre = Tyre(self.row)
 
     def axle(self, s: float) -> tuple[float, float, float]:
         """Axle position in B (m) at stroke s."""
@@ -188,14 +253,16 @@ class Leg:
 
 
 class LandingGear:
-    """The three legs in the paper's order: nose, right main, left main."""
+    """The legs in the paper's order (nose, right main, left main); ``rows`` stacks their rows."""
 
-    def __init__(self, legs: tuple[Leg, Leg, Leg]) -> None:
+    def __init__(self, legs: tuple[Leg, ...]) -> None:
         self.legs = legs
+        self.rows = np.ascontiguousarray(np.vstack([leg.row for leg in legs]))
 
     @classmethod
     def from_config(cls, cfg) -> LandingGear:
-        return cls((Leg("nose", cfg.nose, 0.0), Leg("right_main", cfg.main, 1.0), Leg("left_main", cfg.main, -1.0)))
+        return cls((Leg("nose", cfg.nose, 0.0, False), Leg("right_main", cfg.main, 1.0, True),
+                    Leg("left_main", cfg.main, -1.0, True)))
 
     @property
     def unsprung_mass(self) -> float:

@@ -2,9 +2,9 @@
 
 Unknowns (longitudinal, aircraft symmetric about its x-z plane, on the deck centreline):
 ``u = (z_BS, theta_BS, s_nose, s_main, e)`` -- c.m. height in S, pitch of B relative to S, nose and
-main strut strokes (right = left), and the holdback stretch e (restraint anchor = main axle x - e).
+main strut strokes (every nose leg alike, every main leg alike), and the holdback stretch e (restraint anchor = main axle x - e).
 The main axles are placed at the takeoff position ``x_start`` (Deck.start_x), which fixes x_BS.
-Equations: the accelerations of eqs. (1)-(3) vanish, i.e. ``Aircraft.rhs`` gives
+Equations: the accelerations of eqs. (1)-(3) vanish, i.e. ``Aircraft.derivatives`` gives
 ``(x'', z'', q', s_nose'', s_main'') = 0`` with zero velocities, solved by scipy's ``root``
 (Powell hybrid) to machine precision.
 
@@ -26,8 +26,8 @@ import numpy as np
 from scipy.optimize import root
 
 from skijump.errors import SkijumpError
-from skijump.models.aircraft import Aircraft, carrier_stages, quat_of
-from skijump.models.frames import euler_to_matrix, rot_y
+from skijump.models.aircraft import Aircraft, stage_at
+from skijump.models.frames import euler_to_matrix, matrix_to_quat, rot_y
 from skijump.models.states import CarrierState
 
 N_CONTINUATION = 3  # thrust steps 0 -> throttle (Powell's method converges from each previous solution)
@@ -44,40 +44,43 @@ def _frozen_carrier(c: CarrierState) -> CarrierState:
                         np.array([0.0, c.euler[1], c.euler[2]]), zero, zero, zero, R)
 
 
-def _state(model: Aircraft, u, x_start: float, R_IS, omega_S) -> list[float]:
+def _state(model: Aircraft, u, x_start: float, R_IS, omega_S) -> np.ndarray:
     z, th, sn, sm = u[:4]
     R_SB = rot_y(th)
-    g = model.gear.legs[1].axle(sm)
+    g = model.gear.legs[model.main_legs[0]].axle(sm)
     x = x_start - (R_SB[0, 0] * g[0] + R_SB[0, 2] * g[2])
     R_IB = np.asarray(R_IS) @ R_SB
     w_B = R_SB.T @ np.asarray(omega_S, float)
-    return [x, 0.0, z, 0.0, 0.0, 0.0, *quat_of(R_IB), *map(float, w_B), sn, sm, sm, 0.0, 0.0, 0.0]
+    strokes = [sm if leg.main else sn for leg in model.gear.legs]
+    return np.array([x, 0.0, z, 0.0, 0.0, 0.0, *matrix_to_quat(R_IB), *w_B, *strokes, *[0.0] * model.n_legs])
 
 
 def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_I=(0.0, 0.0, 0.0),
-                  throttle: float = 1.0, stick_pitch: float = 0.0) -> tuple[list[float], tuple[float, float]]:
-    """Trimmed holdback state ``y0`` (see ``aircraft`` for its layout) and the restraint anchors."""
+                  throttle: float = 1.0, stick_pitch: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Trimmed holdback state ``y0`` (layout: ``aircraft.dynamics``) and the restraint anchors (x_S per leg)."""
     frozen = _frozen_carrier(carrier0)
-    cs = carrier_stages(frozen, 0.0, 1)[0]
-    wind = tuple(float(v) for v in wind_I)
-    d_s, d_a = model.surfaces(stick_pitch, 0.0)
+    cs = stage_at(frozen)
+    wind = np.array([float(v) for v in wind_I])
     legs = model.gear.legs
+    nose, main = legs[next(i for i, leg in enumerate(legs) if not leg.main)], legs[model.main_legs[0]]
+    n_main = len(model.main_legs)
+    i_nose, i_main = 13 + model.n_legs + legs.index(nose), 13 + model.n_legs + model.main_legs[0]
     flat = model.deck.surface_z(x_start)
     if not math.isfinite(flat):
         raise TrimError(f"takeoff position x_S = {x_start:g} m is off the deck")
     # initial guess: c.m. 2.3 m above the deck, level, struts at the air-spring strokes of the weight shares;
     # then continuation in thrust (0 -> throttle) so that each solve starts close to its solution
     W = model.M * model.g
-    xn, xm = legs[0].gx, legs[1].gx
-    u = [flat - 0.5 * (legs[0].gz + legs[1].gz), 0.0,
-         legs[0].strut.static_stroke(W * (-xm) / (xn - xm)), legs[1].strut.static_stroke(0.5 * W * xn / (xn - xm)), 0.0]
+    xn, xm = nose.gx, main.gx
+    u = [flat - 0.5 * (nose.gz + main.gz), 0.0,
+         nose.strut.static_stroke(W * (-xm) / (xn - xm)), main.strut.static_stroke((1.0 / n_main) * W * xn / (xn - xm)), 0.0]
 
     def resid(u, thr: float, with_holdback: bool):
         e = u[4] if with_holdback else 0.0
         y = _state(model, u, x_start, frozen.R_IS, np.zeros(3))
-        ctl = (thr, d_s, d_a, with_holdback, x_start - e, x_start - e)
-        f = model.rhs(y, cs, wind, ctl)
-        r = [f[5], f[11], f[16], f[17]]
+        f = model.derivatives(y, cs, wind, model.controls(thr, stick_pitch, 0.0, with_holdback),
+                              model.anchors(x_start - e))
+        r = [f[5], f[11], f[i_nose], f[i_main]]
         if with_holdback:
             r.insert(0, f[3])
         return r
@@ -89,10 +92,10 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
         sol = root(lambda v: resid([*list(v), 0.0], thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
         u4 = list(sol.x)
         y = _state(model, [*u4, 0.0], x_start, frozen.R_IS, np.zeros(3))
-        fx = model.rhs(y, cs, wind, (thr, d_s, d_a, False, 0.0, 0.0))[3]
+        fx = model.derivatives(y, cs, wind, model.controls(thr, stick_pitch, 0.0, False))[3]
         with_hb = fx > 0.0
         if with_hb:
-            e0 = u[4] if u[4] > 0.0 else model.M * fx / (2.0 * model.k_hb)
+            e0 = u[4] if u[4] > 0.0 else model.M * fx / (n_main * model.k_hb)
             sol = root(lambda v: resid(v, thr, True), [*u[:4], e0], method="hybr", options={"xtol": 1e-13})
             u = list(sol.x)
         else:
@@ -104,4 +107,4 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     e = u[4] if with_hb else 0.0
     # place on the real carrier: attitude relative to S as trimmed, omega_BI = omega_SI
     y0 = _state(model, u, x_start, carrier0.R_IS, carrier0.omega_S)
-    return y0, (x_start - e, x_start - e)
+    return y0, model.anchors(x_start - e)

@@ -1,0 +1,76 @@
+"""The aircraft's state records (``states.AircraftState``, ``states.GearState``) from the kernel's
+state vector, carrier stage and diagnostics (the derived quantities in one compiled function)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from skijump.compiled import kernel
+from skijump.models.aircraft import dynamics as dyn
+from skijump.models.carrier_extrapolation import C_OMEGA, C_POS, C_R, C_VEL
+from skijump.models.states import AircraftState, GearLeg, GearState
+
+# derived values written by derived(): positions and velocities in I, Euler angles, heights, path angle
+(V_POS_I, V_VEL_I, V_EULER_S, V_EULER_I) = 0, 3, 6, 9
+V_H_DECK, V_H_SEA, V_GAMMA, V_WIDTH = 12, 13, 14, 15
+
+
+@kernel
+def _euler(d, o):
+    """(roll, pitch, yaw) z-y-x of the row-major rotation matrix at d[o:o+9] (|pitch| < 90 deg)."""
+    theta = -math.asin(min(max(d[o + 6], -1.0), 1.0))
+    return math.atan2(d[o + 7], d[o + 8]), theta, math.atan2(d[o + 3], d[o])
+
+
+@kernel
+def derived(y, st, diag, n_legs):
+    """The record's derived values (V_* offsets) for state y at carrier stage st with diagnostics diag."""
+    out = np.empty(V_WIDTH)
+    r0, r1, r2 = y[0], y[1], y[2]
+    w0, w1, w2 = st[C_OMEGA], st[C_OMEGA + 1], st[C_OMEGA + 2]
+    # v + omega_S x r, in S
+    u0 = y[3] + (w1 * r2 - w2 * r1)
+    u1 = y[4] + (w2 * r0 - w0 * r2)
+    u2 = y[5] + (w0 * r1 - w1 * r0)
+    for i in range(3):  # R_IS = R_SI^T
+        out[V_POS_I + i] = st[C_POS + i] + st[C_R + i] * r0 + st[C_R + 3 + i] * r1 + st[C_R + 6 + i] * r2
+        out[V_VEL_I + i] = st[C_VEL + i] + st[C_R + i] * u0 + st[C_R + 3 + i] * u1 + st[C_R + 6 + i] * u2
+    out[V_EULER_S], out[V_EULER_S + 1], out[V_EULER_S + 2] = _euler(diag, dyn.DG_R_SB)
+    out[V_EULER_I], out[V_EULER_I + 1], out[V_EULER_I + 2] = _euler(diag, dyn.DG_R_IB)
+    h_deck = math.inf
+    for i in range(n_legs):  # lowest wheel over the deck: the largest penetration
+        o = dyn.DG_LEGS + dyn.LD_WIDTH * i
+        if diag[o + dyn.LD_ON_DECK] != 0.0:
+            h_deck = min(h_deck, -diag[o + dyn.LD_PENETRATION])
+    out[V_H_DECK] = h_deck if h_deck < math.inf else math.nan
+    out[V_H_SEA] = -out[V_POS_I + 2]
+    vx, vy, vz = out[V_VEL_I], out[V_VEL_I + 1], out[V_VEL_I + 2]
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    out[V_GAMMA] = math.atan2(-vz, math.hypot(vx, vy)) if speed > 1e-9 else 0.0
+    return out
+
+
+def aircraft_state(t: float, phase: str, y: np.ndarray, stage: np.ndarray, diag: np.ndarray, n_legs: int,
+                   weight: float, ready: bool) -> AircraftState:
+    """The aircraft's record at t (``weight`` = M g, N, for the load factor)."""
+    v = derived(y, stage, diag, n_legs)
+    return AircraftState(
+        t=t, phase=phase, position_S=y[0:3].copy(), velocity_S=y[3:6].copy(), euler_S=v[V_EULER_S:V_EULER_S + 3],
+        position_I=v[V_POS_I:V_POS_I + 3], velocity_I=v[V_VEL_I:V_VEL_I + 3], euler_I=v[V_EULER_I:V_EULER_I + 3],
+        omega_B=y[10:13].copy(), airspeed=float(diag[dyn.DG_V]), alpha=float(diag[dyn.DG_ALPHA]),
+        beta=float(diag[dyn.DG_BETA]), flight_path=float(v[V_GAMMA]),
+        load_factor=float(-diag[dyn.DG_F_B + 2] / weight), height_above_deck=float(v[V_H_DECK]),
+        height_above_sea=float(v[V_H_SEA]), ready=ready,
+    )
+
+
+def gear_state(t: float, diag: np.ndarray, n_legs: int) -> GearState:
+    """The gear's record at t, legs in the model's order."""
+    legs = []
+    for i in range(n_legs):
+        g = diag[dyn.DG_LEGS + dyn.LD_WIDTH * i:dyn.DG_LEGS + dyn.LD_WIDTH * (i + 1)].tolist()
+        legs.append(GearLeg(g[dyn.LD_STROKE], g[dyn.LD_RATE], g[dyn.LD_DEFLECTION], g[dyn.LD_NORMAL],
+                            g[dyn.LD_FRICTION], g[dyn.LD_STRUT], g[dyn.LD_CONTACT] != 0.0))
+    return GearState(t, tuple(legs))  # type: ignore[arg-type]

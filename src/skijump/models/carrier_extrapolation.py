@@ -1,0 +1,70 @@
+"""The carrier's motion over one macro step, extrapolated from its state at the step's start.
+
+Over t_k <= t_k + tau <= t_k + dt the carrier is extrapolated from its state at t_k
+(``CarrierState``) with constant linear and angular acceleration::
+
+    R_IS(tau) = R_IS(0) Exp(phi(tau)),   phi = omega_S tau + domega_S tau^2 / 2   (rotation vector in S(0))
+    omega_S(tau) = omega_S + domega_S tau,   v_I(tau) = v_I + a_I tau,   p_I(tau) = p_I + v_I tau + a_I tau^2/2
+
+The coupling error is O(jerk dt^3): for ship motion (omega ~ 0.8 rad/s, pitch ~ 1 deg) below 1e-7 m
+and 1e-8 rad per 10 ms step. The aircraft kernel evaluates the carrier at the RK4 stages
+tau = j dt / n_half, j = 0..n_half.
+
+A carrier state, and each stage, is one row of ``STAGE_WIDTH`` floats (entries at the ``C_*``
+offsets): R_SI (9, row-major), omega_S (3), domega_S (3), then a_S = R_SI a_I at the stages but a_I
+in the input row (3), v_I (3), p_I (3). Units SI; frames I (inertial) and S (carrier) as in
+:mod:`skijump.models`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from skijump.compiled import kernel
+from skijump.models.states import CarrierState
+
+C_R, C_OMEGA, C_DOMEGA, C_ACC, C_VEL, C_POS = 0, 9, 12, 15, 18, 21
+STAGE_WIDTH = 24
+
+
+def carrier_row(c: CarrierState) -> np.ndarray:
+    """The input row of a carrier state (a_I, not a_S, at ``C_ACC``)."""
+    return np.concatenate((c.R_SI.ravel(), c.omega_S, c.omega_dot_S, c.acceleration_I, c.velocity_I,
+                           c.position_I)).astype(float)
+
+
+@kernel
+def carrier_stages(c, dt, n_half):
+    """Stage rows at tau = j dt / n_half, j = 0..n_half, from the input row ``c`` (module docstring)."""
+    out = np.empty((n_half + 1, STAGE_WIDTH))
+    for j in range(n_half + 1):
+        tau = dt * j / n_half
+        # rotation vector of S(tau) relative to S(0), in S(0)
+        px = c[C_OMEGA] * tau + 0.5 * c[C_DOMEGA] * tau * tau
+        py = c[C_OMEGA + 1] * tau + 0.5 * c[C_DOMEGA + 1] * tau * tau
+        pz = c[C_OMEGA + 2] * tau + 0.5 * c[C_DOMEGA + 2] * tau * tau
+        th = math.sqrt(px * px + py * py + pz * pz)
+        E = np.eye(3)
+        if th > 1e-12:
+            kx, ky, kz = px / th, py / th, pz / th
+            s, cth = math.sin(th), math.cos(th)
+            v = 1.0 - cth
+            E[0, 0], E[0, 1], E[0, 2] = cth + kx * kx * v, kx * ky * v - kz * s, kx * kz * v + ky * s
+            E[1, 0], E[1, 1], E[1, 2] = ky * kx * v + kz * s, cth + ky * ky * v, ky * kz * v - kx * s
+            E[2, 0], E[2, 1], E[2, 2] = kz * kx * v - ky * s, kz * ky * v + kx * s, cth + kz * kz * v
+        row = out[j]
+        # R_SI(tau) = E^T R_SI(0)
+        for i in range(3):
+            for k in range(3):
+                row[C_R + 3 * i + k] = E[0, i] * c[C_R + k] + E[1, i] * c[C_R + 3 + k] + E[2, i] * c[C_R + 6 + k]
+        for i in range(3):
+            row[C_OMEGA + i] = c[C_OMEGA + i] + c[C_DOMEGA + i] * tau
+            row[C_DOMEGA + i] = c[C_DOMEGA + i]
+            row[C_VEL + i] = c[C_VEL + i] + c[C_ACC + i] * tau
+            row[C_POS + i] = c[C_POS + i] + c[C_VEL + i] * tau + 0.5 * c[C_ACC + i] * tau * tau
+        for i in range(3):
+            row[C_ACC + i] = (row[C_R + 3 * i] * c[C_ACC] + row[C_R + 3 * i + 1] * c[C_ACC + 1]
+                              + row[C_R + 3 * i + 2] * c[C_ACC + 2])
+    return out
