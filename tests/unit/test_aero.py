@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from skijump.models import aircraft as ac
-from skijump.models.aero import AERO_SPEC, ENGINE_SPEC, GROUND_EFFECT_SPEC, Aerodynamics, Engine, GroundEffect
+from skijump.models.aero import A_CYB, AERO_SPEC, ENGINE_SPEC, GROUND_EFFECT_SPEC, Aerodynamics, Engine
 from skijump.models.deck import SPEC as DECK_SPEC
 from skijump.models.deck import Deck
 from skijump.models.states import CarrierState
@@ -16,8 +16,8 @@ from skijump.models.states import CarrierState
 
 @pytest.fixture(scope="module")
 def aero() -> Aerodynamics:
-    ge = GroundEffect.from_config(GROUND_EFFECT_SPEC.validate({}, "ge"))
-    return Aerodynamics(AERO_SPEC.validate({"flaps_down": False, "cd_gear": 0.0}, "aero"), 62.0, 14.7, 4.2, ge)
+    ge = GROUND_EFFECT_SPEC.validate({}, "ge")
+    return Aerodynamics(AERO_SPEC.validate({"flaps_down": False, "cd_gear": 0.0}, "aero"), ge, 62.0, 14.7, 4.2)
 
 
 def test_table_points_reproduced_out_of_ground_effect(aero):
@@ -45,9 +45,9 @@ def test_drag_rows_follow_the_f14_suction_rule():
 def test_pitching_moment_transferred_from_the_table_reference(aero):
     # the force acts at the table's reference d = 0.136 c aft of the c.m. (F-14A AERORP 419 in, CG 403 in):
     # M_cm = M_ref + d F_z; with lift up (F_z < 0) the transfer is nose down
-    ge = aero.ge
+    ge = GROUND_EFFECT_SPEC.validate({}, "ge")
     ref = Aerodynamics(AERO_SPEC.validate({"flaps_down": False, "cd_gear": 0.0, "moment_ref_aft_chords": 0.0},
-                                          "aero"), 62.0, 14.7, 4.2, ge)
+                                          "aero"), ge, 62.0, 14.7, 4.2)
     args = (55.0, 0.0, 8.0, 0.0, 0.05, 0.0, 1.225, 5.0, math.radians(3.0), 0.0)
     f1, f0 = aero.forces(*args), ref.forces(*args)
     assert f1[:3] == f0[:3]
@@ -63,7 +63,7 @@ def test_lift_normal_and_drag_along_airspeed(aero):
     qS = 0.5 * 1.225 * V * V * 62.0
     vhat = np.array([u, v, w]) / V
     F = np.array([Fx, Fy, Fz])
-    Y = qS * aero.cy_b * beta
+    Y = qS * aero.tables.scalars[A_CYB] * beta
     # drag opposes the airspeed; lift and side force (y_B) are normal to it except Y's own projection
     assert F @ vhat == pytest.approx(-qS * CD + Y * vhat[1], rel=1e-12)
     lift_dir = np.array([math.sin(alpha), 0.0, -math.cos(alpha)])
@@ -71,12 +71,11 @@ def test_lift_normal_and_drag_along_airspeed(aero):
     assert alpha == pytest.approx(math.atan2(w, u))
 
 
-def test_ground_effect_tables_and_limits():
-    ge = GroundEffect.from_config(GROUND_EFFECT_SPEC.validate({}, "ge"))
-    assert ge.factors(0.15) == pytest.approx((1.116, 0.629))  # table row h/b 0.15 (datasheet 6)
-    assert ge.factors(0.25) == pytest.approx((0.5 * (1.124 + 1.105), 0.5 * (0.709 + 0.815)))  # linear
-    assert ge.factors(1.5) == (1.0, 1.0)
-    assert ge.factors(math.nan) == (1.0, 1.0)
+def test_ground_effect_tables_and_limits(aero):
+    assert aero.ground_effect(0.15) == pytest.approx((1.116, 0.629))  # table row h/b 0.15 (datasheet 6)
+    assert aero.ground_effect(0.25) == pytest.approx((0.5 * (1.124 + 1.105), 0.5 * (0.709 + 0.815)))  # linear
+    assert aero.ground_effect(1.5) == (1.0, 1.0)
+    assert aero.ground_effect(math.nan) == (1.0, 1.0)
 
 
 def test_ground_effect_vanishes_past_the_lip():
@@ -85,20 +84,20 @@ def test_ground_effect_vanishes_past_the_lip():
     z = np.zeros(3)
     h_cm = DECK_SPEC.validate({}, "deck").cm_height_wl_m  # S above the waterline: z_I(S) = -h_cm
     c = CarrierState(0.0, np.array([0.0, 0.0, -h_cm]), z, z, z, z, z, z, np.eye(3))
-    st = ac.carrier_stages(c, 0.0, 1)[0]
-    y = [0.0] * 19
+    st = ac.stage_at(c)
+    y = np.zeros(19)
     y[6] = 1.0
     y[3] = 50.0
-    out = {}
+    off = ac.Controls(0.0, 0.0, 0.0, False)
     # c.m. 2.5 m above the flat deck mid-deck, then 0.5 m past the lip at the same height above the lip
     y[0], y[2] = deck.ramp_entry_x - 20.0, deck.flat_z - 2.5
-    model.rhs(y, st, (0, 0, 0), (0.0, 0.0, 0.0, False, 0, 0), out)
-    assert out["h_wing"] == pytest.approx(2.5)
+    _, out = model.evaluate(y, st, (0, 0, 0), off)
+    assert out.h_wing == pytest.approx(2.5)
     y[0], y[2] = deck.lip_x + 0.5, deck.lip_z - 2.5
-    model.rhs(y, st, (0, 0, 0), (0.0, 0.0, 0.0, False, 0, 0), out)
+    _, out = model.evaluate(y, st, (0, 0, 0), off)
     # over the sea: the height is to the mean sea surface, > 1.1 span: factors exactly 1
-    assert out["h_wing"] > 1.1 * model.span
-    assert model.ge.factors(out["h_wing"] / model.span) == (1.0, 1.0)
+    assert out.h_wing > 1.1 * model.span
+    assert model.aero.ground_effect(out.h_wing / model.span) == (1.0, 1.0)
 
 
 def test_thrust_table_and_offset_moment():

@@ -22,11 +22,16 @@ def deck() -> Deck:
     return Deck.from_config(DECK_SPEC.validate({}, "deck"))
 
 
+# aerodynamics off: every coefficient zero (a two-row table: tables may have any length)
+NO_AERO = {**{k: [0.0, 0.0] for k in ("cl", "cd", "cm", "cmq", "cm_ds_per_deg", "cl_ds_per_deg")},
+           "alpha_deg": [-90.0, 90.0], "moment_ref_aft_chords": 0.0, "cd_gear": 0.0, "cl_flap": 0.0, "cd_flap": 0.0,
+           **{k: 0.0 for k in ("cy_beta", "cl_beta", "cl_p", "cl_da", "cn_beta", "cn_r")}}
+OFF = ac.Controls(0.0, 0.0, 0.0, False)
+
+
 def free_model(deck) -> ac.Aircraft:
     """Aircraft with aerodynamics off (zero forces); thrust off by throttle 0; gear far from any deck."""
-    m = ac.Aircraft(ac.SPEC.validate({}, "aircraft"), deck)
-    m.aero.forces = lambda u, v, w, *a: (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, math.sqrt(u * u + v * v + w * w), 0.0, 0.0, 0.0, 0.0)
-    return m
+    return ac.Aircraft(ac.SPEC.validate({"aero": NO_AERO}, "aircraft"), deck)
 
 
 def rotating_carrier(w, R=None, v=(0.0, 0.0, 0.0)) -> CarrierState:
@@ -40,11 +45,11 @@ def test_fictitious_accelerations_in_uniform_rotation(deck):
     w = np.array([0.02, -0.05, 0.03])
     R_IS = euler_to_matrix(0.03, -0.02, 0.1)
     c = rotating_carrier(w, R_IS)
-    st = ac.carrier_stages(c, 0.0, 1)[0]
+    st = ac.stage_at(c)
     r = np.array([300.0, -40.0, -500.0])  # far above the deck: no contact
     v = np.array([30.0, 2.0, -5.0])
     y = [*r, *v, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    f = m.rhs(y, st, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, False, 0.0, 0.0))
+    f = m.derivatives(y, st, (0.0, 0.0, 0.0), OFF)
     g_S = R_IS.T @ np.array([0.0, 0.0, G])
     # analytic: gravity, Coriolis -2 w x v and centripetal -w x (w x r); the struts hang at top-out
     # and their forces do not enter eq. (1) (only the tyre reactions do)
@@ -61,7 +66,7 @@ def test_ballistic_in_inertial_frame_after_the_lip(deck):
     r0 = np.array([deck.lip_x + 5.0, 0.0, deck.lip_z - 3.0])
     v_rel = np.array([45.0 * math.cos(0.2), 0.0, -45.0 * math.sin(0.2)])
     y0 = [*r0, *v_rel, 1.0, 0.0, 0.0, 0.0, *w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    sim = ac.TakeoffDynamics(m, y0, (0.0, 0.0))
+    sim = ac.TakeoffDynamics(m, y0, m.anchors(0.0))
     sim.phase = "airborne"
     v_I0 = np.array([12.0, 0.0, 0.0]) + v_rel + np.cross(w, r0)
     dt, T = 0.01, 3.0
@@ -80,10 +85,10 @@ def test_ballistic_in_inertial_frame_after_the_lip(deck):
     assert p_I == pytest.approx(expected, abs=1e-6)
 
 
-def short_takeoff(inner_step=0.001, dt=0.01, end=9.0):
+def short_takeoff(inner_step=0.001, dt=0.01, end=9.0, aero=None):
     sec = {"carrier": {"model": "still", "speed_mps": 12.86}, "airwake": {"scale": {k: 0.0 for k in
            ("free_air", "steady", "periodic", "random", "bow_gust")}},
-           "aircraft": {"mass_kg": 33000.0, "position": "short", "inner_step_s": inner_step},
+           "aircraft": {"mass_kg": 33000.0, "position": "short", "inner_step_s": inner_step, **({"aero": aero} if aero else {})},
            "lso": {"policy": "immediate", "min_hold_s": 0.5}}
     return run(scenario_from_sections(sec, dt=dt, end_time=end))
 
@@ -101,14 +106,9 @@ def test_step_halving_converges(base_run):
     assert abs(np.nanmin(base_run.histories["height"][m1]) - np.nanmin(fine.histories["height"][m2])) < 0.05
 
 
-def _no_aero(self, u, v, w, *a):
-    return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, math.sqrt(u * u + v * v + w * w), 0.0, 0.0, 0.0, 0.0)
-
-
-def test_ramp_load_increment_near_v2_over_gR(deck, monkeypatch):
+def test_ramp_load_increment_near_v2_over_gR(deck):
     # aerodynamics off, so that the lift growing with the ramp's pitch-up does not mask the increment
-    monkeypatch.setattr("skijump.models.aero.Aerodynamics.forces", _no_aero)
-    r = short_takeoff()
+    r = short_takeoff(aero=NO_AERO)
     H = r.histories
     N = H["normal_nose"] + H["normal_right_main"] + H["normal_left_main"]
     t_in, t_out = r.event("ramp_entry").t, r.event("ramp_exit").t

@@ -9,9 +9,17 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from skijump.models import gear
-from skijump.models.aircraft import rk4_step
 
 G = 9.80665
+
+
+def rk4_step(f, y, h, *_):
+    """Classical RK4 step of dy/dt = f(y) (the test's own integrator for the drop test)."""
+    k1 = f(y)
+    k2 = f([a + 0.5 * h * b for a, b in zip(y, k1, strict=True)])
+    k3 = f([a + 0.5 * h * b for a, b in zip(y, k2, strict=True)])
+    k4 = f([a + h * b for a, b in zip(y, k3, strict=True)])
+    return [a + h / 6.0 * (b1 + 2.0 * (b2 + b3) + b4) for a, b1, b2, b3, b4 in zip(y, k1, k2, k3, k4, strict=True)]
 
 
 @pytest.fixture(scope="module")

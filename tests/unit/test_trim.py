@@ -28,11 +28,12 @@ def test_trimmed_holdback_stays_at_rest(setup):
     y0, anchors = trim_holdback(model, deck.start_x("long"), still, (0.0, 0.0, 0.0), 1.0, -0.6)
     sim = ac.TakeoffDynamics(model, y0, anchors)
     for _ in range(200):  # 2 s at full afterburner on the holdback
-        out, _ = sim.advance(0.01, still, (0.0, 0.0, 0.0), 1.0, -0.6, 0.0, False)
-    acc = [*out["acc_S"], *out["domega"], *out["sdd"]]
+        sim.advance(0.01, still, (0.0, 0.0, 0.0), 1.0, -0.6, 0.0, False)
+    out = ac.Diagnostics.of(sim.diag, model.n_legs)
+    acc = [*out.acc_S, *out.domega, *out.sdd]
     assert max(abs(a) for a in acc) < 1e-6  # the brief's criterion (m/s^2, rad/s^2)
     assert max(abs(a - b) for a, b in zip(sim.y, y0)) < 1e-6
-    assert out["thrust"] > 190e3  # really at full afterburner
+    assert out.thrust > 190e3  # really at full afterburner
     # the nose strut is compressed by the restraint's nose-down moment, more than without thrust
     y_off, _ = trim_holdback(model, deck.start_x("long"), still, (0.0, 0.0, 0.0), 0.0, -0.6)
     assert y0[13] > y_off[13] + 0.1
@@ -44,9 +45,8 @@ def test_strut_strokes_match_lever_rule_loads(setup):
     calm = CarrierState(0.0, z, z, z, z, z, z, z, np.eye(3))  # no wind over deck: no aero
     y0, _ = trim_holdback(model, deck.start_x("long"), calm, (0.0, 0.0, 0.0), 0.0, 0.0)
     nose, right, _left = model.gear.legs
-    out = {}
-    model.rhs(y0, ac.carrier_stages(calm, 0.0, 1)[0], (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, False, 0.0, 0.0), out)
-    xn, xm = out["legs"][0][7].contact_x, out["legs"][1][7].contact_x
+    _, out = model.evaluate(y0, ac.stage_at(calm), (0.0, 0.0, 0.0), ac.Controls(0.0, 0.0, 0.0, False))
+    xn, xm = out.legs[0].contact_x, out.legs[1].contact_x
     W = model.M * G
     # statics on the level deck (vertical reactions, no friction at rest): lever rule about the contact
     # points; strut load = tyre load - unsprung weight, projected on the strut axis (pitched by theta)
