@@ -9,6 +9,8 @@
 #                              numpy include directories (/opt/python/cp311-cp311/...): point them
 #                              at this interpreter's
 #   4. colcon build            the interface package msgs/skijump_interfaces into ros2_ws/install
+#   5. compiled core           numba compiles the per-step kernels into .cache/numba (skijump.compiled),
+#                              so that no command pays the compilation
 #
 # Usage: setup/bootstrap.sh [--quiet] [--relock]
 #   --relock   re-resolve setup/requirements.in and rewrite requirements.lock (maintainers only)
@@ -100,5 +102,14 @@ if [ "$(cat "$msg_stamp" 2>/dev/null)" != "$msg_want" ] || [ ! -f "$WS/install/s
     fi
   )
   echo "$msg_want" > "$msg_stamp"
+fi
+# 5. compiled core (again whenever a source file changes: numba checks each kernel's file time stamp)
+jit_stamp="$ROOT/.cache/numba/.skijump-src.sha256"
+jit_want="$(cd "$ROOT/src" && find skijump -name '*.py' | LC_ALL=C sort | xargs cat | sha256sum | cut -d' ' -f1)"
+if [ "$(cat "$jit_stamp" 2>/dev/null)" != "$jit_want" ]; then
+  say "compiling the per-step core (numba, cached in .cache/numba)"
+  PYTHONPATH="$ROOT/src" PYTHONNOUSERSITE=1 "$VENV/bin/python" -c 'from skijump.sim.runner import warm_up; warm_up()'
+  mkdir -p "$(dirname "$jit_stamp")"
+  echo "$jit_want" > "$jit_stamp"
 fi
 say "environment ready: source setup/env.sh, or use ./skijump"

@@ -38,13 +38,15 @@ built in the constructor from the seed; wind() has no state.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
+from skijump.compiled import kernel
 from skijump.errors import ConfigError
 from skijump.models.deck import Deck
 from skijump.models.states import CarrierState, WindSample
-from skijump.models.turbulence import GridProcess
+from skijump.models.turbulence import GridProcess, grid_sample
 from skijump.params import Number, Section, Vector
 
 FT = 0.3048  # m per ft
@@ -91,6 +93,92 @@ def _increasing(values, path: str) -> None:
         raise ConfigError(path, f"{list(values)} must be strictly increasing")
 
 
+# scalars of the compiled wind field (indices into AirwakeKernel.scalars)
+(W_WOD, W_THETA_S, W_OMEGA_P, W_PHASE_P, W_AU, W_BU, W_AW, W_BW, W_LIP_X, W_LIP_Z, W_BOW_K, W_BOW_L, W_BOW_ON,
+ W_BOW_H, W_TAN_E, W_FREE_LO, W_FREE_STEP, W_RAND_LO, W_RAND_STEP) = range(19)
+W_NAT, W_DIR, W_SCALE = 19, 22, 25  # natural_I (3), unit d (3), scale per COMPONENTS (6)
+W_WIDTH = 31
+
+
+class AirwakeKernel(NamedTuple):
+    """Arrays of the wind field: scalars (W_*), steady table rows (X m, u2/WOD, w2/WOD), random-wake
+    rows (X m, sigma4/WOD), and the noise tables of the free air and the random wake."""
+
+    scalars: np.ndarray
+    steady: np.ndarray
+    random: np.ndarray
+    free_table: np.ndarray
+    rand_table: np.ndarray
+
+
+@kernel
+def steady_wake(K, X):
+    w = K.scalars[W_WOD]
+    st = K.steady
+    return w * np.interp(X, st[0], st[1]), 0.0, w * np.interp(X, st[0], st[2])
+
+
+@kernel
+def periodic_wake(K, t, X):
+    s = K.scalars
+    wod = s[W_WOD]
+    if s[W_THETA_S] == 0.0 or wod <= 1e-9:
+        return 0.0, 0.0, 0.0
+    Xft = X / FT
+    c = math.cos(s[W_OMEGA_P] * (t + X / wod) + s[W_PHASE_P])
+    k = s[W_THETA_S] * wod * c
+    return k * (s[W_AU] + s[W_BU] * Xft), 0.0, k * (s[W_AW] + s[W_BW] * Xft)
+
+
+@kernel
+def random_wake(K, t, X):
+    s = K.scalars
+    sig = np.interp(X, K.random[0], K.random[1]) * s[W_WOD]
+    zeta = t + X / max(s[W_WOD], 1.0)
+    n = grid_sample(K.rand_table, s[W_RAND_LO], s[W_RAND_STEP], zeta)
+    return sig * n[0], sig * n[1], sig * n[2]
+
+
+@kernel
+def bow_gust(K, x_S, z_S):
+    s = K.scalars
+    d = x_S - s[W_LIP_X]
+    if d <= 0.0:
+        return 0.0, 0.0, 0.0
+    onset = 1.0 - math.exp(-d / s[W_BOW_ON]) if s[W_BOW_ON] > 0.0 else 1.0
+    h = max(s[W_LIP_Z] - z_S, 0.0)
+    w = s[W_BOW_K] * s[W_WOD] * s[W_TAN_E] * math.exp(-d / s[W_BOW_L]) * onset * math.exp(-h / s[W_BOW_H])
+    return 0.0, 0.0, -w
+
+
+@kernel
+def free_air(K, t, p):
+    s = K.scalars
+    xi = 0.0
+    for i in range(3):
+        xi += (p[i] - s[W_NAT + i] * t) * s[W_DIR + i]
+    return grid_sample(K.free_table, s[W_FREE_LO], s[W_FREE_STEP], xi)
+
+
+@kernel
+def wind_components(K, t, p, R_IS, pos_I):
+    """The six components (rows, COMPONENTS order) of the wind in I at point p (I) and time t."""
+    s = K.scalars
+    d = p - pos_I
+    pS = R_IS.T @ d
+    X = pS[0]
+    out = np.zeros((6, 3))
+    for i in range(3):
+        out[0, i] = s[W_NAT + i]
+    out[1] = s[W_SCALE + 1] * free_air(K, t, p)
+    parts = (steady_wake(K, X), periodic_wake(K, t, X), random_wake(K, t, X), bow_gust(K, X, pS[2]))
+    for k in range(4):
+        v = parts[k]
+        for i in range(3):
+            out[2 + k, i] = s[W_SCALE + 2 + k] * (R_IS[i, 0] * v[0] + R_IS[i, 1] * v[1] + R_IS[i, 2] * v[2])
+    return out
+
+
 class Airwake:
     """Deterministic, seeded wind field near the carrier (see module docstring)."""
 
@@ -127,7 +215,18 @@ class Airwake:
         z_lo = (deck.stern_x - cfg.extent_aft_m) / wod
         z_hi = cfg.duration_s + (deck.lip_x + cfg.extent_ahead_m) / wod
         self.rand = GridProcess([1.0] * 3, [tau] * 3, z_lo, z_hi, tau / cfg.grid_per_length, r_rand)
-        self._tan_e = math.tan(deck.exit_angle)
+        sc = np.zeros(W_WIDTH)
+        sc[W_WOD], sc[W_THETA_S], sc[W_OMEGA_P], sc[W_PHASE_P] = self.wod, self.theta_s, self.omega_p, self.phase_P
+        (sc[W_AU], sc[W_BU]), (sc[W_AW], sc[W_BW]) = cfg.periodic_u, cfg.periodic_w
+        sc[W_LIP_X], sc[W_LIP_Z] = deck.lip_x, deck.lip_z
+        sc[W_BOW_K], sc[W_BOW_L], sc[W_BOW_ON], sc[W_BOW_H] = cfg.bow_k, cfg.bow_length_m, cfg.bow_onset_m, cfg.bow_height_m
+        sc[W_TAN_E] = math.tan(deck.exit_angle)
+        sc[W_FREE_LO], sc[W_FREE_STEP] = self.free.lo, self.free.step
+        sc[W_RAND_LO], sc[W_RAND_STEP] = self.rand.lo, self.rand.step
+        sc[W_NAT:W_NAT + 3], sc[W_DIR:W_DIR + 3] = self.natural_I, self.d
+        sc[W_SCALE:W_SCALE + 6] = [self.scale[name] for name in COMPONENTS]
+        self.kernel = AirwakeKernel(sc, np.array([cfg.steady_x_m, cfg.steady_u_wod, cfg.steady_w_wod]),
+                                    np.array([cfg.random_x_m, cfg.random_sigma_wod]), self.free.table, self.rand.table)
 
     @classmethod
     def from_config(cls, cfg, deck: Deck, ship_speed: float, seed: int,
@@ -136,62 +235,31 @@ class Airwake:
         ``CarrierMotion.pitch_amplitude_frequency()``; None: no periodic wake (no pitch)."""
         return cls(cfg, deck, ship_speed, seed, pitch)
 
-    # -- components (scalars, S or I axes as named) ----------------------------------------------
+    # -- components (unscaled; S or I axes as named) ----------------------------------------------
 
     def steady_S(self, X: float) -> np.ndarray:
-        c = self.cfg
-        return self.wod * np.array([np.interp(X, c.steady_x_m, c.steady_u_wod), 0.0,
-                                    np.interp(X, c.steady_x_m, c.steady_w_wod)])
+        return np.array(steady_wake(self.kernel, X))
 
     def periodic_S(self, t: float, X: float) -> np.ndarray:
-        if self.theta_s == 0.0 or self.wod <= 1e-9:
-            return np.zeros(3)
-        (au, bu), (aw, bw) = self.cfg.periodic_u, self.cfg.periodic_w
-        Xft = X / FT
-        c = math.cos(self.omega_p * (t + X / self.wod) + self.phase_P)
-        k = self.theta_s * self.wod * c
-        return np.array([k * (au + bu * Xft), 0.0, k * (aw + bw * Xft)])
+        return np.array(periodic_wake(self.kernel, t, X))
 
     def random_S(self, t: float, X: float) -> np.ndarray:
-        sig = float(np.interp(X, self.cfg.random_x_m, self.cfg.random_sigma_wod)) * self.wod
-        zeta = t + X / max(self.wod, 1.0)
-        return sig * np.array(self.rand.sample(zeta))
+        return np.array(random_wake(self.kernel, t, X))
 
     def bow_gust_S(self, x_S: float, z_S: float) -> np.ndarray:
-        d = x_S - self.deck.lip_x
-        if d <= 0.0:
-            return np.zeros(3)
-        c = self.cfg
-        onset = 1.0 - math.exp(-d / c.bow_onset_m) if c.bow_onset_m > 0.0 else 1.0
-        h = max(self.deck.lip_z - z_S, 0.0)
-        w = c.bow_k * self.wod * self._tan_e * math.exp(-d / c.bow_length_m) * onset * math.exp(-h / c.bow_height_m)
-        return np.array([0.0, 0.0, -w])
+        return np.array(bow_gust(self.kernel, x_S, z_S))
 
     def free_air_I(self, t: float, point_I) -> np.ndarray:
-        p = np.asarray(point_I, dtype=float)
-        xi = float((p - self.natural_I * t) @ self.d)
-        return np.array(self.free.sample(xi))
+        return free_air(self.kernel, t, np.asarray(point_I, dtype=float))  # type: ignore[no-any-return]
 
     # -- the wind --------------------------------------------------------------------------------
 
     def wind(self, t: float, point_I, carrier: CarrierState) -> WindSample:
         """Air velocity (m/s, I, relative to the Earth) at point_I (m, I) at time t (s)."""
-        p = np.asarray(point_I, dtype=float)
-        pS = carrier.R_IS.T @ (p - carrier.position_I)
-        X = float(pS[0])
-        s = self.scale
-        R = carrier.R_IS
-        comps = {
-            "natural": self.natural_I.copy(),  # already scaled (it also sets the WOD)
-            "free_air": s["free_air"] * self.free_air_I(t, p),
-            "steady": s["steady"] * (R @ self.steady_S(X)),
-            "periodic": s["periodic"] * (R @ self.periodic_S(t, X)),
-            "random": s["random"] * (R @ self.random_S(t, X)),
-            "bow_gust": s["bow_gust"] * (R @ self.bow_gust_S(X, float(pS[2]))),
-        }
-        total = comps["natural"] + comps["free_air"] + comps["steady"] + comps["periodic"] \
-            + comps["random"] + comps["bow_gust"]
-        return WindSample(t=float(t), total_I=total, components_I=comps)
+        comps = wind_components(self.kernel, float(t), np.asarray(point_I, dtype=float), carrier.R_IS,
+                                np.asarray(carrier.position_I, dtype=float))
+        total = comps[0] + comps[1] + comps[2] + comps[3] + comps[4] + comps[5]
+        return WindSample(t=float(t), total_I=total, components_I=dict(zip(COMPONENTS, comps, strict=True)))
 
     def wind_over_deck(self) -> float:
         """Mean wind over deck WOD (m/s): ship speed relative to the natural wind, horizontal."""

@@ -39,6 +39,7 @@ import math
 
 import numpy as np
 
+from skijump.compiled import kernel
 from skijump.models.frames import euler_rates_matrix, euler_rates_matrix_dot, euler_to_matrix
 from skijump.models.ship_response import HULL, ShipResponse
 from skijump.models.states import CarrierState
@@ -102,6 +103,45 @@ def _cm_height_default() -> float:
     return DECK_SPEC.validate({}, "deck").cm_height_wl_m
 
 
+@kernel
+def harmonic_sums(re, im, omega, t):
+    """Re(sum_i (re_ji + i im_ji) exp(i omega_i t)) for every row j (compiled)."""
+    out = np.zeros(re.shape[0])
+    for i in range(omega.shape[0]):
+        c, s = math.cos(omega[i] * t), math.sin(omega[i] * t)
+        for j in range(re.shape[0]):
+            out[j] += re[j, i] * c - im[j, i] * s
+    return out
+
+
+# carrier_kinematics() output: position, velocity, acceleration of S in I; Euler angles, rates;
+# omega_S and its derivative; R_IS (row-major)
+K_POS, K_VEL, K_ACC, K_EULER, K_RATE, K_OMEGA, K_DOMEGA, K_R = 0, 3, 6, 9, 12, 15, 18, 21
+
+
+@kernel
+def carrier_kinematics(re, im, omega, t, speed, h_cm):
+    """The carrier's motion at t (K_* offsets) from the harmonic coefficients (module docstring)."""
+    v = harmonic_sums(re, im, omega, t)
+    h, th, ph = v[0], v[1], v[2]
+    hd, thd, phd = v[3], v[4], v[5]
+    hdd, thdd, phdd = v[6], v[7], v[8]
+    out = np.zeros(30)
+    out[K_POS], out[K_POS + 2] = speed * t, -h_cm - h
+    out[K_VEL], out[K_VEL + 2] = speed, -hd
+    out[K_ACC + 2] = -hdd
+    out[K_EULER], out[K_EULER + 1] = ph, th
+    out[K_RATE], out[K_RATE + 1] = phd, thd
+    E = euler_rates_matrix(ph, th)
+    Ed = euler_rates_matrix_dot(ph, th, phd, thd)
+    rate = out[K_RATE:K_RATE + 3]
+    acc = np.array([phdd, thdd, 0.0])
+    out[K_OMEGA:K_OMEGA + 3] = E @ rate
+    out[K_DOMEGA:K_DOMEGA + 3] = E @ acc + Ed @ rate
+    out[K_R:K_R + 9] = euler_to_matrix(ph, th, 0.0).ravel()
+    return out
+
+
 class CarrierMotion:
     """Seeded realization of the carrier's motion; :meth:`state` is a pure function of t."""
 
@@ -113,7 +153,8 @@ class CarrierMotion:
         self.phases = np.asarray(phases, dtype=float).reshape(3, -1)  # (3, N) rad
         # x_j = Re(sum_i c_ji exp(i omega_i t)), c = a exp(i phase); rows: x, x', x'' of the 3 dofs
         c = self.amps * np.exp(1j * self.phases)
-        self._coef = np.vstack([c, c * (1j * self.omega), c * -(self.omega**2)])
+        coef = np.vstack([c, c * (1j * self.omega), c * -(self.omega**2)])
+        self._re, self._im = np.ascontiguousarray(coef.real), np.ascontiguousarray(coef.imag)
 
     @classmethod
     def from_config(cls, cfg, seed: int, cm_height_wl: float | None = None) -> CarrierMotion:
@@ -185,29 +226,16 @@ class CarrierMotion:
 
     def dof(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(x, x', x'') for (heave m up, pitch rad, roll rad) at time t (s)."""
-        v = (self._coef @ np.exp(1j * (self.omega * t))).real
+        v = harmonic_sums(self._re, self._im, self.omega, float(t))
         return v[0:3], v[3:6], v[6:9]
 
     def state(self, t: float) -> CarrierState:
         """The carrier's motion at time t (s); a pure function of t, analytic derivatives."""
-        (h, th, ph), (hd, thd, phd), (hdd, thdd, phdd) = self.dof(t)
-        euler = np.array([ph, th, 0.0])
-        rate = np.array([phd, thd, 0.0])
-        acc = np.array([phdd, thdd, 0.0])
-        E = euler_rates_matrix(ph, th)
-        omega = E @ rate
-        omega_dot = E @ acc + euler_rates_matrix_dot(ph, th, phd, thd) @ rate
-        return CarrierState(
-            t=float(t),
-            position_I=np.array([self.speed * t, 0.0, -self.cm_height_wl - h]),
-            velocity_I=np.array([self.speed, 0.0, -hd]),
-            acceleration_I=np.array([0.0, 0.0, -hdd]),
-            euler=euler,
-            euler_rate=rate,
-            omega_S=omega,
-            omega_dot_S=omega_dot,
-            R_IS=euler_to_matrix(ph, th, 0.0),
-        )
+        v = carrier_kinematics(self._re, self._im, self.omega, float(t), self.speed, self.cm_height_wl)
+        return CarrierState(t=float(t), position_I=v[K_POS:K_POS + 3], velocity_I=v[K_VEL:K_VEL + 3],
+                            acceleration_I=v[K_ACC:K_ACC + 3], euler=v[K_EULER:K_EULER + 3],
+                            euler_rate=v[K_RATE:K_RATE + 3], omega_S=v[K_OMEGA:K_OMEGA + 3],
+                            omega_dot_S=v[K_DOMEGA:K_DOMEGA + 3], R_IS=v[K_R:K_R + 9].reshape(3, 3))
 
     # -- statistics of the realization ----------------------------------------------------------
 

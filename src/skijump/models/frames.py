@@ -4,12 +4,20 @@ Convention: Euler angles (roll phi, pitch theta, yaw psi) in the aerospace z-y-x
 ``R_IS = Rz(psi) @ Ry(theta) @ Rx(phi)`` takes components in the rotated frame S to the reference
 frame I (the paper's [T]_IS). Pitch positive nose (bow) up, roll positive starboard down.
 Angular velocity in the rotated frame from Euler rates: ``omega = E(phi, theta) @ euler_rate``.
+
+:func:`euler_to_matrix`, :func:`euler_rates_matrix` and :func:`euler_rates_matrix_dot` are compiled
+(:mod:`skijump.compiled`) and take scalars: the carrier's motion and the nodes rebuilding it from a
+message call the same code, so both give the same bits.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
+
+from skijump.compiled import kernel
 
 Vec = NDArray[np.float64]
 
@@ -29,18 +37,17 @@ def rot_z(a: float) -> Vec:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
+@kernel
 def euler_to_matrix(phi: float, theta: float, psi: float) -> Vec:
     """``R`` taking rotated-frame components to reference-frame components (z-y-x Euler)."""
-    cf, sf = np.cos(phi), np.sin(phi)
-    ct, st = np.cos(theta), np.sin(theta)
-    cp, sp = np.cos(psi), np.sin(psi)
-    return np.array(
-        [
-            [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
-            [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
-            [-st, sf * ct, cf * ct],
-        ]
-    )
+    cf, sf = math.cos(phi), math.sin(phi)
+    ct, st = math.cos(theta), math.sin(theta)
+    cp, sp = math.cos(psi), math.sin(psi)
+    R = np.empty((3, 3))
+    R[0, 0], R[0, 1], R[0, 2] = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
+    R[1, 0], R[1, 1], R[1, 2] = ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp
+    R[2, 0], R[2, 1], R[2, 2] = -st, sf * ct, cf * ct
+    return R
 
 
 def matrix_to_euler(R: Vec) -> Vec:
@@ -51,24 +58,28 @@ def matrix_to_euler(R: Vec) -> Vec:
     return np.array([phi, theta, psi])
 
 
+@kernel
 def euler_rates_matrix(phi: float, theta: float) -> Vec:
     """``E`` with ``omega_body = E @ [phi_dot, theta_dot, psi_dot]``."""
-    cf, sf = np.cos(phi), np.sin(phi)
-    ct, st = np.cos(theta), np.sin(theta)
-    return np.array([[1.0, 0.0, -st], [0.0, cf, sf * ct], [0.0, -sf, cf * ct]])
+    cf, sf = math.cos(phi), math.sin(phi)
+    ct, st = math.cos(theta), math.sin(theta)
+    E = np.zeros((3, 3))
+    E[0, 0], E[0, 2] = 1.0, -st
+    E[1, 1], E[1, 2] = cf, sf * ct
+    E[2, 1], E[2, 2] = -sf, cf * ct
+    return E
 
 
+@kernel
 def euler_rates_matrix_dot(phi: float, theta: float, phi_dot: float, theta_dot: float) -> Vec:
     """Time derivative of :func:`euler_rates_matrix` (for analytic angular acceleration)."""
-    cf, sf = np.cos(phi), np.sin(phi)
-    ct, st = np.cos(theta), np.sin(theta)
-    return np.array(
-        [
-            [0.0, 0.0, -ct * theta_dot],
-            [0.0, -sf * phi_dot, cf * ct * phi_dot - sf * st * theta_dot],
-            [0.0, -cf * phi_dot, -sf * ct * phi_dot - cf * st * theta_dot],
-        ]
-    )
+    cf, sf = math.cos(phi), math.sin(phi)
+    ct, st = math.cos(theta), math.sin(theta)
+    E = np.zeros((3, 3))
+    E[0, 2] = -ct * theta_dot
+    E[1, 1], E[1, 2] = -sf * phi_dot, cf * ct * phi_dot - sf * st * theta_dot
+    E[2, 1], E[2, 2] = -cf * phi_dot, -sf * ct * phi_dot - cf * st * theta_dot
+    return E
 
 
 def skew(v: Vec) -> Vec:

@@ -30,6 +30,7 @@ import math
 
 import numpy as np
 
+from skijump.compiled import kernel
 from skijump.models.states import AircraftState, CarrierState, LaunchCommand, LsoStatus
 from skijump.params import Choice, Flag, Number, Section
 
@@ -55,6 +56,24 @@ SPEC = Section(
 )
 
 
+@kernel
+def ar_iterate(a, mean, last, n):
+    """The next n samples of the AR model x_k - mean = sum_i a_i (x_{k-i} - mean) after the record
+    whose last len(a) values are ``last`` (oldest first)."""
+    p = a.shape[0]
+    hist = np.empty(p + n)
+    for i in range(p):
+        hist[i] = last[i] - mean
+    out = np.empty(n)
+    for k in range(n):
+        v = 0.0
+        for i in range(p):
+            v += a[i] * hist[p + k - 1 - i]
+        hist[p + k] = v
+        out[k] = v + mean
+    return out
+
+
 class ARPredictor:
     """Least-squares AR(p) model with mean, fitted to a uniformly sampled record."""
 
@@ -76,14 +95,10 @@ class ARPredictor:
 
     def predict(self, x, n: int) -> np.ndarray:
         """The next n samples after the record x (its last p values seed the recursion)."""
-        hist = [float(v) - self.mean for v in np.asarray(x, dtype=float)[-self.p:]]
-        a = [float(v) for v in self.a]
-        out = []
-        for _ in range(n):
-            v = sum(ai * hist[-1 - i] for i, ai in enumerate(a))
-            hist.append(v)
-            out.append(v + self.mean)
-        return np.array(out)
+        last = np.asarray(x[-self.p:], dtype=float)
+        if len(last) < self.p:  # a record shorter than the order: the missing values at the mean
+            last = np.concatenate((np.full(self.p - len(last), self.mean), last))
+        return ar_iterate(self.a, self.mean, last, n)  # type: ignore[no-any-return]
 
 
 class Lso:

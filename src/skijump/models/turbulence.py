@@ -19,6 +19,8 @@ import math
 import numpy as np
 from scipy.signal import lfilter
 
+from skijump.compiled import kernel
+
 
 class GridProcess:
     """``channels`` independent first-order processes of std ``sigma`` (k,) and scale ``length`` (k,)
@@ -41,8 +43,7 @@ class GridProcess:
             table[j, 0] = white[j, 0]
             table[j, 1:] = x
             table[j] *= s
-        self.table = table
-        self._rows = [list(map(float, row)) for row in table]  # plain floats for the scalar path
+        self.table = np.ascontiguousarray(table)
 
     @property
     def length(self) -> float:
@@ -51,9 +52,19 @@ class GridProcess:
 
     def sample(self, xi: float) -> tuple[float, ...]:
         """Linearly interpolated values at xi (scalar), wrapping periodically outside the grid."""
-        q = (xi - self.lo) / self.step
-        i = math.floor(q)
-        f = q - i
-        i %= self.n
-        j = i + 1 if i + 1 < self.n else 0
-        return tuple(r[i] + f * (r[j] - r[i]) for r in self._rows)
+        return tuple(grid_sample(self.table, self.lo, self.step, xi).tolist())
+
+
+@kernel
+def grid_sample(table, lo, step, xi):
+    """Values of the table's rows at xi: linear between nodes, periodic outside the grid (compiled)."""
+    n = table.shape[1]
+    q = (xi - lo) / step
+    i = math.floor(q)
+    f = q - i
+    i = int(i) % n
+    j = i + 1 if i + 1 < n else 0
+    out = np.empty(table.shape[0])
+    for k in range(table.shape[0]):
+        out[k] = table[k, i] + f * (table[k, j] - table[k, i])
+    return out

@@ -121,3 +121,8 @@ def run(scenario, end_time: float | None = None, dt: float | None = None,
     last = schedule(dt, n_steps, observe, (carrier_s, airwake_s, pilot_s, lso_s, aircraft_s))
     events.sort(key=lambda e: e.t)
     return RunResult(hist.first(last + 1), events, status[0], time.perf_counter() - wall0, dt)
+
+
+def warm_up() -> None:
+    """Compile (or load from the cache) every kernel a run uses: a few steps of the default models."""
+    run(scenario_from_sections(end_time=0.05))

@@ -146,8 +146,9 @@ def _ns_time(t: Any) -> Any:
 def lip_height(H: dict[str, np.ndarray], deck: Any) -> np.ndarray:
     """Height of the ramp lip (x_S = lip_x, y_S = 0, z_S = lip_z) above the mean sea surface at each
     sample, m, from the carrier heave, pitch and roll (yaw does not change a height)."""
-    R = euler_to_matrix(H["carrier_roll"], H["carrier_pitch"], np.zeros_like(H["carrier_pitch"]))
-    return H["carrier_heave"] - (R[2][0] * deck.lip_x + R[2][2] * deck.lip_z)
+    z = [euler_to_matrix(float(r), float(p), 0.0)[2] @ (deck.lip_x, 0.0, deck.lip_z)
+         for r, p in zip(H["carrier_roll"], H["carrier_pitch"], strict=True)]
+    return H["carrier_heave"] - np.array(z)
 
 
 def summarize(
