@@ -27,9 +27,12 @@ def rot_x(a: float) -> Vec:
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
+@kernel
 def rot_y(a: float) -> Vec:
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    c, s = math.cos(a), math.sin(a)
+    R = np.zeros((3, 3))
+    R[0, 0], R[0, 2], R[1, 1], R[2, 0], R[2, 2] = c, s, 1.0, -s, c
+    return R
 
 
 def rot_z(a: float) -> Vec:
@@ -87,29 +90,33 @@ def skew(v: Vec) -> Vec:
     return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
 
 
+@kernel
 def matrix_to_quat(R: Vec) -> Vec:
     """Unit quaternion ``(w, x, y, z)``, w >= 0, of the rotation matrix ``R`` (Shepperd's method).
 
     Same convention as :func:`quat_to_matrix`: ``R`` takes rotated-frame components to reference-frame
     components.
     """
-    m = np.asarray(R, dtype=float)
+    m = R
     tr = m[0, 0] + m[1, 1] + m[2, 2]
-    cands = np.array([tr, m[0, 0], m[1, 1], m[2, 2]])
-    k = int(np.argmax(cands))
+    k, best = 0, tr
+    for i in range(3):
+        if m[i, i] > best:
+            k, best = i + 1, m[i, i]
+    q = np.empty(4)
     if k == 0:
-        w = 0.5 * np.sqrt(1.0 + tr)
-        q = np.array([w, (m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w), (m[1, 0] - m[0, 1]) / (4 * w)])
+        w = 0.5 * math.sqrt(1.0 + tr)
+        q[0], q[1], q[2], q[3] = w, (m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w), (m[1, 0] - m[0, 1]) / (4 * w)
     elif k == 1:
-        x = 0.5 * np.sqrt(1.0 + 2 * m[0, 0] - tr)
-        q = np.array([(m[2, 1] - m[1, 2]) / (4 * x), x, (m[0, 1] + m[1, 0]) / (4 * x), (m[0, 2] + m[2, 0]) / (4 * x)])
+        x = 0.5 * math.sqrt(1.0 + 2 * m[0, 0] - tr)
+        q[0], q[1], q[2], q[3] = (m[2, 1] - m[1, 2]) / (4 * x), x, (m[0, 1] + m[1, 0]) / (4 * x), (m[0, 2] + m[2, 0]) / (4 * x)
     elif k == 2:
-        y = 0.5 * np.sqrt(1.0 + 2 * m[1, 1] - tr)
-        q = np.array([(m[0, 2] - m[2, 0]) / (4 * y), (m[0, 1] + m[1, 0]) / (4 * y), y, (m[1, 2] + m[2, 1]) / (4 * y)])
+        y = 0.5 * math.sqrt(1.0 + 2 * m[1, 1] - tr)
+        q[0], q[1], q[2], q[3] = (m[0, 2] - m[2, 0]) / (4 * y), (m[0, 1] + m[1, 0]) / (4 * y), y, (m[1, 2] + m[2, 1]) / (4 * y)
     else:
-        z = 0.5 * np.sqrt(1.0 + 2 * m[2, 2] - tr)
-        q = np.array([(m[1, 0] - m[0, 1]) / (4 * z), (m[0, 2] + m[2, 0]) / (4 * z), (m[1, 2] + m[2, 1]) / (4 * z), z])
-    q = q / np.linalg.norm(q)
+        z = 0.5 * math.sqrt(1.0 + 2 * m[2, 2] - tr)
+        q[0], q[1], q[2], q[3] = (m[1, 0] - m[0, 1]) / (4 * z), (m[0, 2] + m[2, 0]) / (4 * z), (m[1, 2] + m[2, 1]) / (4 * z), z
+    q = q / math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
     return -q if q[0] < 0 else q
 
 

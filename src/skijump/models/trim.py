@@ -25,9 +25,11 @@ import math
 import numpy as np
 from scipy.optimize import root
 
+from skijump.compiled import kernel
 from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, stage_at
 from skijump.models.frames import euler_to_matrix, matrix_to_quat, rot_y
+from skijump.models.gear import L_EX, L_EZ, L_GX, L_GZ, L_MAIN
 from skijump.models.states import CarrierState
 
 N_CONTINUATION = 3  # thrust steps 0 -> throttle (Powell's method converges from each previous solution)
@@ -45,14 +47,26 @@ def _frozen_carrier(c: CarrierState) -> CarrierState:
 
 
 def _state(model: Aircraft, u, x_start: float, R_IS, omega_S) -> np.ndarray:
-    z, th, sn, sm = u[:4]
+    return holdback_state(np.asarray(u[:4], dtype=float), x_start, np.asarray(R_IS, dtype=float),
+                          np.asarray(omega_S, dtype=float), model.kernel.legs, model.main_legs[0])
+
+
+@kernel
+def holdback_state(u, x_start, R_IS, omega_S, legs, i_main):
+    """State vector of the unknowns u = (z_BS, theta_BS, s_nose, s_main): main axle ``i_main`` at
+    x_start, every main leg at s_main and every other at s_nose, at rest relative to S."""
+    z, th, sn, sm = u[0], u[1], u[2], u[3]
     R_SB = rot_y(th)
-    g = model.gear.legs[model.main_legs[0]].axle(sm)
-    x = x_start - (R_SB[0, 0] * g[0] + R_SB[0, 2] * g[2])
-    R_IB = np.asarray(R_IS) @ R_SB
-    w_B = R_SB.T @ np.asarray(omega_S, float)
-    strokes = [sm if leg.main else sn for leg in model.gear.legs]
-    return np.array([x, 0.0, z, 0.0, 0.0, 0.0, *matrix_to_quat(R_IB), *w_B, *strokes, *[0.0] * model.n_legs])
+    L = legs[i_main]
+    gx, gz = L[L_GX] - sm * L[L_EX], L[L_GZ] - sm * L[L_EZ]
+    n = legs.shape[0]
+    y = np.zeros(13 + 2 * n)
+    y[0], y[2] = x_start - (R_SB[0, 0] * gx + R_SB[0, 2] * gz), z
+    y[6:10] = matrix_to_quat(R_IS @ R_SB)
+    y[10:13] = R_SB.T @ omega_S
+    for i in range(n):
+        y[13 + i] = sm if legs[i, L_MAIN] != 0.0 else sn
+    return y
 
 
 def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_I=(0.0, 0.0, 0.0),

@@ -23,7 +23,7 @@ from skijump.models.states import Event, LsoStatus
 from skijump.sim.histories import Histories
 from skijump.sim.lockstep import dt_to_ns, step_count
 from skijump.sim.schedule import StepOutputs, schedule
-from skijump.sim.steppers import AircraftStepper, AirwakeStepper, CarrierStepper, LsoStepper, PilotStepper
+from skijump.sim.steppers import AircraftStepper, AirwakeStepper, CarrierStepper, LsoStepper, PilotStepper, World
 
 SECTIONS = {"carrier": carrier_motion.SPEC, "deck": deck.SPEC, "airwake": airwake.SPEC,
             "aircraft": aircraft.SPEC, "pilot": pilot.SPEC, "lso": lso.SPEC}
@@ -97,11 +97,12 @@ def run(scenario, end_time: float | None = None, dt: float | None = None,
     dt = float(dt if dt is not None else scenario.sim.dt_s)
     end = float(end_time if end_time is not None else scenario.sim.end_time_s)
     wall0 = time.perf_counter()
-    carrier_s = CarrierStepper(scenario)
-    airwake_s = AirwakeStepper(scenario)
-    pilot_s = PilotStepper(scenario)
-    lso_s = LsoStepper(scenario)
-    aircraft_s = AircraftStepper(scenario)
+    world = World(scenario)
+    carrier_s = CarrierStepper(scenario, world)
+    airwake_s = AirwakeStepper(scenario, world)
+    pilot_s = PilotStepper(scenario, world)
+    lso_s = LsoStepper(scenario, world)
+    aircraft_s = AircraftStepper(scenario, world)
     n_steps = step_count(end, dt_to_ns(dt))
     hist = Histories(n_steps + 1)
     events: list[Event] = []

@@ -23,6 +23,8 @@ validated model sections ``carrier``, ``deck``, ``airwake``, ``aircraft``, ``pil
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 
 from skijump.errors import SkijumpError
@@ -44,24 +46,48 @@ from skijump.models.states import (
 from skijump.models.trim import trim_holdback
 
 
+class World:
+    """The scenario's shared models, each built once on first use: the deck, the carrier's motion
+    and the airwake (the in-process runner hands one World to every stepper; a node builds its own)."""
+
+    def __init__(self, scenario) -> None:
+        self.scenario = scenario
+
+    @cached_property
+    def deck(self) -> Deck:
+        return Deck.from_config(self.scenario.deck)
+
+    @cached_property
+    def motion(self) -> CarrierMotion:
+        sc = self.scenario
+        return CarrierMotion.from_config(sc.carrier, int(sc.seed), cm_height_wl=sc.deck.cm_height_wl_m)
+
+    @cached_property
+    def airwake(self) -> Airwake:
+        sc = self.scenario
+        pitch = self.motion.pitch_amplitude_frequency()
+        return Airwake.from_config(sc.airwake, self.deck, sc.carrier.speed_mps, int(sc.seed), pitch)
+
+
 def build_deck(scenario) -> Deck:
-    return Deck.from_config(scenario.deck)
+    return World(scenario).deck
 
 
 def build_carrier_motion(scenario) -> CarrierMotion:
-    return CarrierMotion.from_config(scenario.carrier, int(scenario.seed), cm_height_wl=scenario.deck.cm_height_wl_m)
+    return World(scenario).motion
 
 
 def build_airwake(scenario, deck: Deck, motion: CarrierMotion) -> Airwake:
-    pitch = motion.pitch_amplitude_frequency()
-    return Airwake.from_config(scenario.airwake, deck, scenario.carrier.speed_mps, int(scenario.seed), pitch)
+    w = World(scenario)
+    w.deck, w.motion = deck, motion  # type: ignore[misc]
+    return w.airwake
 
 
 class CarrierStepper:
     """Carrier motion: ``step(t) -> CarrierState`` (a pure function of t)."""
 
-    def __init__(self, scenario) -> None:
-        self.motion = build_carrier_motion(scenario)
+    def __init__(self, scenario, world: World | None = None) -> None:
+        self.motion = (world or World(scenario)).motion
 
     def step(self, t: float) -> CarrierState:
         return self.motion.state(t)
@@ -70,9 +96,8 @@ class CarrierStepper:
 class AirwakeStepper:
     """Wind at the aircraft's c.m.: ``step(t, aircraft, carrier) -> WindSample``."""
 
-    def __init__(self, scenario) -> None:
-        deck = build_deck(scenario)
-        self.airwake = build_airwake(scenario, deck, build_carrier_motion(scenario))
+    def __init__(self, scenario, world: World | None = None) -> None:
+        self.airwake = (world or World(scenario)).airwake
 
     def step(self, t: float, aircraft: AircraftState, carrier: CarrierState) -> WindSample:
         return self.airwake.wind(t, aircraft.position_I, carrier)
@@ -81,7 +106,7 @@ class AirwakeStepper:
 class PilotStepper:
     """Automatic pilot: ``step(t, aircraft) -> PilotInput``."""
 
-    def __init__(self, scenario) -> None:
+    def __init__(self, scenario, world: World | None = None) -> None:
         self.pilot = Pilot.from_config(scenario.pilot)
 
     def step(self, t: float, aircraft: AircraftState) -> PilotInput:
@@ -91,8 +116,9 @@ class PilotStepper:
 class LsoStepper:
     """Launch decision: ``step(t, carrier, aircraft) -> (LaunchCommand, LsoStatus)``."""
 
-    def __init__(self, scenario) -> None:
-        self.lso = Lso.from_config(scenario.lso, build_deck(scenario), build_carrier_motion(scenario))
+    def __init__(self, scenario, world: World | None = None) -> None:
+        w = world or World(scenario)
+        self.lso = Lso.from_config(scenario.lso, w.deck, w.motion)
 
     def step(self, t: float, carrier: CarrierState, aircraft: AircraftState):
         return self.lso.step(t, carrier, aircraft)
@@ -106,10 +132,9 @@ class AircraftStepper:
     at the trimmed c.m. and trims again: two passes) at the pilot's throttle setting.
     """
 
-    def __init__(self, scenario, t0: float = 0.0) -> None:
-        self.deck = build_deck(scenario)
-        motion = build_carrier_motion(scenario)
-        airwake = build_airwake(scenario, self.deck, motion)
+    def __init__(self, scenario, world: World | None = None, t0: float = 0.0) -> None:
+        w = world or World(scenario)
+        self.deck, motion, airwake = w.deck, w.motion, w.airwake
         self.model = Aircraft(scenario.aircraft, self.deck)
         c0 = motion.state(t0)
         x0 = self.deck.start_x(scenario.aircraft.position)
