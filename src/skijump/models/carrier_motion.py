@@ -120,13 +120,14 @@ K_POS, K_VEL, K_ACC, K_EULER, K_RATE, K_OMEGA, K_DOMEGA, K_R = 0, 3, 6, 9, 12, 1
 
 
 @kernel
-def carrier_kinematics(re, im, omega, t, speed, h_cm):
-    """The carrier's motion at t (K_* offsets) from the harmonic coefficients (module docstring)."""
+def carrier_kinematics(re, im, omega, t, speed, h_cm, out):
+    """The carrier's motion at t (K_* offsets, into ``out``, 30 floats) from the harmonic
+    coefficients (module docstring)."""
     v = harmonic_sums(re, im, omega, t)
     h, th, ph = v[0], v[1], v[2]
     hd, thd, phd = v[3], v[4], v[5]
     hdd, thdd, phdd = v[6], v[7], v[8]
-    out = np.zeros(30)
+    out[:] = 0.0
     out[K_POS], out[K_POS + 2] = speed * t, -h_cm - h
     out[K_VEL], out[K_VEL + 2] = speed, -hd
     out[K_ACC + 2] = -hdd
@@ -139,7 +140,6 @@ def carrier_kinematics(re, im, omega, t, speed, h_cm):
     out[K_OMEGA:K_OMEGA + 3] = E @ rate
     out[K_DOMEGA:K_DOMEGA + 3] = E @ acc + Ed @ rate
     out[K_R:K_R + 9] = euler_to_matrix(ph, th, 0.0).ravel()
-    return out
 
 
 class CarrierMotion:
@@ -231,7 +231,8 @@ class CarrierMotion:
 
     def state(self, t: float) -> CarrierState:
         """The carrier's motion at time t (s); a pure function of t, analytic derivatives."""
-        v = carrier_kinematics(self._re, self._im, self.omega, float(t), self.speed, self.cm_height_wl)
+        v = np.empty(30)
+        carrier_kinematics(self._re, self._im, self.omega, float(t), self.speed, self.cm_height_wl, v)
         return CarrierState(t=float(t), position_I=v[K_POS:K_POS + 3], velocity_I=v[K_VEL:K_VEL + 3],
                             acceleration_I=v[K_ACC:K_ACC + 3], euler=v[K_EULER:K_EULER + 3],
                             euler_rate=v[K_RATE:K_RATE + 3], omega_S=v[K_OMEGA:K_OMEGA + 3],

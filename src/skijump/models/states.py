@@ -1,19 +1,19 @@
 """State records exchanged between models (and, one to one, carried by the ROS messages).
 
-Plain frozen dataclasses of numpy arrays; SI units; frames as named in each field.
+Named tuples (immutable, and cheap to build once per step) of floats and numpy arrays; SI units;
+frames as named in each field.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
 from skijump.models.frames import Vec
 
 
-@dataclass(frozen=True)
-class CarrierState:
+class CarrierState(NamedTuple):
     """Motion of the carrier frame S relative to the inertial frame I at time ``t`` (s).
 
     Everything the paper's eq. (1) needs: [T]_SI, omega_SI, its derivative, and the acceleration of
@@ -35,8 +35,7 @@ class CarrierState:
         return self.R_IS.T
 
 
-@dataclass(frozen=True)
-class WindSample:
+class WindSample(NamedTuple):
     """Air velocity at a point (the wind, not the relative wind), m/s.
 
     ``total_I`` is the velocity of the air relative to the Earth in frame I; the aircraft's air-
@@ -46,7 +45,7 @@ class WindSample:
 
     t: float
     total_I: Vec
-    components_I: dict[str, Vec] = field(default_factory=dict)
+    components_I: dict[str, Vec] = {}  # noqa: RUF012  (never mutated)
 
     def in_frame(self, R_XI: Vec) -> Vec:
         """The total wind in another frame X given ``R_XI``."""
@@ -60,8 +59,7 @@ GEAR_NAMES = ("nose", "right_main", "left_main")
 """Gear order everywhere (the paper's i = 1, 2, 3)."""
 
 
-@dataclass(frozen=True)
-class AircraftState:
+class AircraftState(NamedTuple):
     """The aircraft's state at time ``t`` (s), relative to the carrier and to the inertial frame."""
 
     t: float
@@ -83,8 +81,7 @@ class AircraftState:
     ready: bool  # at holdback, trimmed and at full power: ready for launch
 
 
-@dataclass(frozen=True)
-class GearLeg:
+class GearLeg(NamedTuple):
     """One gear leg (nose, right main or left main) at time t."""
 
     stroke: float  # strut compression from fully extended, m
@@ -96,14 +93,12 @@ class GearLeg:
     contact: bool
 
 
-@dataclass(frozen=True)
-class GearState:
+class GearState(NamedTuple):
     t: float
     legs: tuple[GearLeg, GearLeg, GearLeg]  # in GEAR_NAMES order
 
 
-@dataclass(frozen=True)
-class PilotInput:
+class PilotInput(NamedTuple):
     """Normalized controls, as JSBSim/FlightGear: stick -1..1 (pitch: +1 full aft = nose up), throttle 0..1."""
 
     t: float
@@ -116,16 +111,14 @@ class PilotInput:
 LAUNCH_ACTIONS = ("none", "launch", "hold", "abort")
 
 
-@dataclass(frozen=True)
-class LaunchCommand:
+class LaunchCommand(NamedTuple):
     t: float
     action: str  # one of LAUNCH_ACTIONS
     source: str  # "automatic" or "human"
     reason: str
 
 
-@dataclass(frozen=True)
-class LsoStatus:
+class LsoStatus(NamedTuple):
     """The LSO model's view: prediction of the deck at the predicted ramp exit and go/no-go."""
 
     t: float
@@ -147,8 +140,7 @@ class LsoStatus:
 EVENT_KINDS = ("release", "ramp_entry", "ramp_exit", "lowest_point", "max_aoa", "touchdown", "end")
 
 
-@dataclass(frozen=True)
-class Event:
+class Event(NamedTuple):
     t: float
     kind: str  # one of EVENT_KINDS
     value: float = float("nan")  # the event's figure (e.g. lowest height in m, max AoA in rad)

@@ -19,7 +19,7 @@ nodes, each step once every input of that step has arrived, so both produce the 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from skijump.models.states import (
     AircraftState,
@@ -33,8 +33,7 @@ from skijump.models.states import (
 )
 
 
-@dataclass(frozen=True)
-class StepOutputs:
+class StepOutputs(NamedTuple):
     """The data of step k; the last five are None at the final step."""
 
     step: int

@@ -96,9 +96,8 @@ def _speed_between(y0, y1, fr):
 
 @kernel
 def advance(K, y, t, dt, n, carrier, wind, u_ctl, anchors, phase, diag, crossings, last_stage):
-    """Integrate ``y`` from t to t + dt in n RK4 steps, the carrier from its input row ``carrier``.
-
-    Returns (new state, new phase code, lowest wheel above the sea at t + dt); writes the
+    """Integrate ``y`` (in place) from t to t + dt in n RK4 steps, the carrier from its input row
+    ``carrier``. Returns (new phase code, lowest wheel above the sea at t + dt); writes the
     diagnostics at t + dt into ``diag``, the crossings found (CROSS_*) into ``crossings`` and the
     carrier stage at t + dt into ``last_stage``."""
     h = dt / n
@@ -109,6 +108,8 @@ def advance(K, y, t, dt, n, carrier, wind, u_ctl, anchors, phase, diag, crossing
     nodiag = np.empty(0)
     crossings[:, :] = math.nan
     D = K.deck
+    y0 = y
+    y = y0.copy()
     x_prev, _ = axles(K, y, stages[0])
     for j in range(n):
         y_new = rk4_step(K, y, h, stages[2 * j], stages[2 * j + 1], stages[2 * j + 2], wind, u_ctl, anchors,
@@ -133,4 +134,5 @@ def advance(K, y, t, dt, n, carrier, wind, u_ctl, anchors, phase, diag, crossing
     last_stage[:] = last
     rhs(K, y, last, wind, u_ctl, anchors, k1, work, diag)
     _, low = axles(K, y, last)
-    return y, phase, low
+    y0[:] = y
+    return phase, low

@@ -25,9 +25,9 @@ def _euler(d, o):
 
 
 @kernel
-def derived(y, st, diag, n_legs):
-    """The record's derived values (V_* offsets) for state y at carrier stage st with diagnostics diag."""
-    out = np.empty(V_WIDTH)
+def derived(y, st, diag, n_legs, out):
+    """The record's derived values (V_* offsets, into ``out``) for state y at carrier stage st with
+    diagnostics diag."""
     r0, r1, r2 = y[0], y[1], y[2]
     w0, w1, w2 = st[C_OMEGA], st[C_OMEGA + 1], st[C_OMEGA + 2]
     # v + omega_S x r, in S
@@ -49,13 +49,13 @@ def derived(y, st, diag, n_legs):
     vx, vy, vz = out[V_VEL_I], out[V_VEL_I + 1], out[V_VEL_I + 2]
     speed = math.sqrt(vx * vx + vy * vy + vz * vz)
     out[V_GAMMA] = math.atan2(-vz, math.hypot(vx, vy)) if speed > 1e-9 else 0.0
-    return out
 
 
 def aircraft_state(t: float, phase: str, y: np.ndarray, stage: np.ndarray, diag: np.ndarray, n_legs: int,
                    weight: float, ready: bool) -> AircraftState:
     """The aircraft's record at t (``weight`` = M g, N, for the load factor)."""
-    v = derived(y, stage, diag, n_legs)
+    v = np.empty(V_WIDTH)
+    derived(y, stage, diag, n_legs, v)
     return AircraftState(
         t=t, phase=phase, position_S=y[0:3].copy(), velocity_S=y[3:6].copy(), euler_S=v[V_EULER_S:V_EULER_S + 3],
         position_I=v[V_POS_I:V_POS_I + 3], velocity_I=v[V_VEL_I:V_VEL_I + 3], euler_I=v[V_EULER_I:V_EULER_I + 3],

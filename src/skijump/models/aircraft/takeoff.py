@@ -94,7 +94,7 @@ class TakeoffDynamics:
         u = model.controls(throttle, stick_pitch, stick_roll, self.phase_code == integ.HOLDBACK).array()
         c = carrier_row(carrier)
         wind = np.asarray(wind_I, dtype=float)
-        self.y, self.phase_code, low = integ.advance(model.kernel, self.y, self.t, dt, n, c, wind, u, self.anchors,
+        self.phase_code, low = integ.advance(model.kernel, self.y, self.t, dt, n, c, wind, u, self.anchors,
                                                      self.phase_code, self.diag, self._crossings, self._stage)
         for k, kind, detail in ((integ.CROSS_ENTRY, "ramp_entry", "main axles at the ramp entry"),
                                 (integ.CROSS_EXIT, "ramp_exit", "main axles past the lip (deck exit)")):
