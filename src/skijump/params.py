@@ -12,7 +12,10 @@ The unit, when given, must equal the field's declared unit (no silent conversion
 of DOC (read in a named source), REC (recalled literature value), EST (derived estimate).
 
 A section may name a data file (``data_file``) that supplies defaults; values given in the
-scenario override the file's. Data files live in ``skijump/data``.
+scenario override the file's. Data files live in ``skijump/data``. A data file name may hold
+``{aircraft}`` or ``{carrier}``: the type the scenario selects (``aircraft.type``,
+``carrier.type``; see :data:`DATA_CONTEXT` and ``Section.selects``), so that
+``aircraft: {type: su33}`` reads ``data/aircraft/su33/...``.
 
 Example::
 
@@ -28,6 +31,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator, Mapping
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -38,6 +42,12 @@ from skijump.errors import ConfigError
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 TAGS = ("DOC", "REC", "EST")
+
+DATA_CONTEXT_DEFAULTS: dict[str, str] = {}
+"""Default of each data-file placeholder (``{aircraft}``, ``{carrier}``), set by the module that
+declares the selecting field (:mod:`skijump.models.catalog`)."""
+DATA_CONTEXT: ContextVar[dict[str, str]] = ContextVar("skijump_data_context", default={})  # noqa: B039
+"""The placeholders selected by the section being validated (set by ``Section.selects``)."""
 
 
 class _Required:
@@ -283,6 +293,8 @@ class Section(Spec):
     fields: Mapping[str, Spec] = field(default_factory=dict)
     data_file: str | None = None
     default: Any = None  # sections default to their fields' defaults
+    selects: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    """data-file placeholder -> path of the field (from this section) whose value selects it"""
 
     def __post_init__(self) -> None:
         clash = sorted(set(self.fields) & _RESERVED)
@@ -300,9 +312,30 @@ class Section(Spec):
             if key not in self.fields:
                 allowed = ", ".join(sorted(self.fields)) or "none"
                 raise ConfigError(_join(path, key), f"unknown key; allowed keys here: {allowed}")
+        token = DATA_CONTEXT.set({**DATA_CONTEXT.get(), **self._selected(value, path)}) if self.selects else None
+        try:
+            return self._validate_fields(value, path)
+        finally:
+            if token is not None:
+                DATA_CONTEXT.reset(token)
+
+    def _selected(self, value: Mapping[str, Any], path: str) -> dict[str, str]:
+        """The placeholders this section selects: each selecting field's value (validated) or default."""
+        out = {}
+        for name, keys in self.selects.items():
+            spec: Spec = self
+            raw: Any = value
+            for key in keys:
+                spec = spec.fields[key]  # type: ignore[attr-defined]
+                raw = raw.get(key) if isinstance(raw, Mapping) else None
+            out[name] = spec.validate(raw, _join(path, ".".join(keys))) if raw is not None else spec.default
+        return out
+
+    def _validate_fields(self, value: Mapping[str, Any], path: str) -> Config:
         merged: dict[str, Any] = {}
         if self.data_file is not None:
-            merged.update(load_data_file(self.data_file, self.fields))
+            name = self.data_file.format_map({**DATA_CONTEXT_DEFAULTS, **DATA_CONTEXT.get()})
+            merged.update(load_data_file(name, self.fields))
         out: dict[str, Any] = {}
         for key, spec in self.fields.items():
             p = _join(path, key)

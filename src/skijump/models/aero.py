@@ -82,7 +82,7 @@ AERO_SPEC = Section(
         "min_airspeed_m_s": Number("m/s", 0.01, 10.0, default=1.0,
                                    doc="airspeed below which angles and rate terms are frozen (holdback in calm)"),
     },
-    data_file="f14a_aero.yaml",
+    data_file="aircraft/{aircraft}/aero.yaml",
 )
 AERO_COLUMNS = ("cl", "cd", "cm", "cmq", "cm_ds_per_deg", "cl_ds_per_deg")
 
@@ -94,7 +94,7 @@ GROUND_EFFECT_SPEC = Section(
         "k_cl": Vector(None, "-", 0.5, 2.0, doc="lift factor CL_IGE/CL_OGE"),
         "k_cdi": Vector(None, "-", 0.0, 1.0, doc="induced-drag factor CDi_IGE/CDi_OGE"),
     },
-    data_file="ground_effect.yaml",
+    data_file="aircraft/{aircraft}/ground_effect.yaml",
 )
 
 ENGINE_SPEC = Section(
@@ -110,7 +110,7 @@ ENGINE_SPEC = Section(
         "thrust_angle_deg": Number("deg", -15.0, 15.0, doc="thrust line angle alpha_t to x_B, nose-up positive"),
         "speed_of_sound_m_s": Number("m/s", 250.0, 400.0, doc="speed of sound for Mach"),
     },
-    data_file="su33_engine.yaml",
+    data_file="aircraft/{aircraft}/engine.yaml",
 )
 
 

@@ -40,6 +40,7 @@ import math
 import numpy as np
 
 from skijump.compiled import kernel
+from skijump.models.catalog import CARRIER_TYPE
 from skijump.models.frames import euler_rates_matrix, euler_rates_matrix_dot, euler_to_matrix
 from skijump.models.ship_response import HULL, ShipResponse
 from skijump.models.states import CarrierState
@@ -77,6 +78,7 @@ DECK_SPECTRUM = Section(
 SPEC = Section(
     "carrier motion (sea-state driven random deck motion)",
     {
+        "type": CARRIER_TYPE,
         "speed_mps": Number("m/s", 0.0, 20.0, doc="ship speed U along its mean course"),
         "model": Choice(("still", "sea", "spectrum"), doc="motion model"),
         "sea_state": Number("-", 3, 6, integer=True, doc="Bales sea state"),
@@ -93,7 +95,8 @@ SPEC = Section(
         "hull": HULL,
         "deck_spectrum": DECK_SPECTRUM,
     },
-    data_file="carrier_motion.yaml",
+    data_file="carriers/{carrier}/motion.yaml",
+    selects={"carrier": ("type",)},
 )
 
 

@@ -197,7 +197,7 @@ SPEC = Section(
         "deck_length_m": Number("m", 50.0, 400.0, doc="flight deck length, stern edge to lip, along x_S"),
         "positions": POSITIONS,
     },
-    data_file="deck_kuznetsov.yaml",
+    data_file="carriers/{carrier}/deck.yaml",
 )
 
 

@@ -77,9 +77,9 @@ LEG_FIELDS = {
     "side_velocity_m_s": Number("m/s", 1e-4, 1.0, doc="smoothing speed v_y0 of the lateral friction"),
 }
 
-NOSE_SPEC = Section("nose gear leg (strut + tyre)", LEG_FIELDS, data_file="su33_gear_nose.yaml")
+NOSE_SPEC = Section("nose gear leg (strut + tyre)", LEG_FIELDS, data_file="aircraft/{aircraft}/gear_nose.yaml")
 MAIN_SPEC = Section("main gear legs, right and left mirrored (strut + tyre)", LEG_FIELDS,
-                    data_file="su33_gear_main.yaml")
+                    data_file="aircraft/{aircraft}/gear_main.yaml")
 SPEC = Section("landing gear", {"nose": NOSE_SPEC, "main": MAIN_SPEC})
 
 # -- a leg as one row of floats (the compiled kernel's view) ------------------------------------------

@@ -41,7 +41,7 @@ HULL = Section(
         "roll_period_s": Number("s", 2.0, 60.0, doc="natural roll period T4"),
         "roll_damping": Number("-", 0.01, 1.0, doc="relative roll damping zeta4"),
     },
-    data_file="carrier_kuznetsov.yaml",
+    data_file="carriers/{carrier}/hull.yaml",
 )
 
 _ALPHA_MIN = 1e-3  # keeps the closed forms finite where omega_e -> 0 (following seas)

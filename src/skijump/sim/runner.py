@@ -18,15 +18,12 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from skijump.models import aircraft, airwake, carrier_motion, deck, lso, pilot
 from skijump.models.states import Event, LsoStatus
 from skijump.sim.histories import Histories
 from skijump.sim.lockstep import dt_to_ns, step_count
+from skijump.sim.scenario import model_spec
 from skijump.sim.schedule import StepOutputs, schedule
 from skijump.sim.steppers import AircraftStepper, AirwakeStepper, CarrierStepper, LsoStepper, PilotStepper, World
-
-SECTIONS = {"carrier": carrier_motion.SPEC, "deck": deck.SPEC, "airwake": airwake.SPEC,
-            "aircraft": aircraft.SPEC, "pilot": pilot.SPEC, "lso": lso.SPEC}
 
 HISTORY_DOC = {
     "t": "sim time, s",
@@ -60,9 +57,8 @@ HISTORY_DOC = {
 def scenario_from_sections(sections: dict | None = None, seed: int = 1, dt: float = 0.01,
                            end_time: float = 15.0):
     """A scenario object (attributes seed, sim, carrier, deck, airwake, aircraft, pilot, lso) from
-    plain dicts of the model sections, each validated with its module's SPEC (missing: defaults)."""
-    sections = sections or {}
-    vals = {k: spec.validate(sections.get(k, {}), k) for k, spec in SECTIONS.items()}
+    plain dicts of the model sections, validated as a scenario file's (missing: defaults)."""
+    vals = model_spec().validate(sections or {}, "")
     return SimpleNamespace(seed=int(seed), sim=SimpleNamespace(dt_s=float(dt), end_time_s=float(end_time)), **vals)
 
 

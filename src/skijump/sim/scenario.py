@@ -111,9 +111,18 @@ def scenario_spec() -> Section:
         "clock": CLOCK,
         "nodes": ListOf(NODE, min_len=1, max_len=64, doc="lockstep participants"),
     }
-    for key in MODEL_SECTIONS:
-        fields[key] = _model_spec(key)
-    return Section("scenario", fields)
+    fields.update(model_spec().fields)
+    return Section("scenario", fields, selects=SELECTS)
+
+
+# the deck is the carrier's, the airframe the aircraft's: the two types select every data file
+SELECTS = {"aircraft": ("aircraft", "type"), "carrier": ("carrier", "type")}
+
+
+@cache
+def model_spec() -> Section:
+    """The model sections alone (the in-process runner's batch scenarios)."""
+    return Section("model sections", {key: _model_spec(key) for key in MODEL_SECTIONS}, selects=SELECTS)
 
 
 def validate_scenario(doc: Any, source: str = "scenario") -> Config:

@@ -20,13 +20,15 @@ from skijump.models import gear as gear_mod
 from skijump.models.aero import AERO_SPEC, ENGINE_SPEC, GROUND_EFFECT_SPEC, Aerodynamics, Engine
 from skijump.models.aircraft import dynamics as dyn
 from skijump.models.carrier_extrapolation import carrier_row, carrier_stages
+from skijump.models.catalog import AIRCRAFT_TYPE
 from skijump.models.deck import Deck
 from skijump.models.states import CarrierState
 from skijump.params import Number, Section, Text, Vector
 
 SPEC = Section(
-    "aircraft: Su-33-class airframe, engines, landing gear, aerodynamics",
+    "aircraft: airframe, engines, landing gear, aerodynamics of the selected type (data/aircraft/<type>/)",
     {
+        "type": AIRCRAFT_TYPE,
         "mass_kg": Number("kg", 15000.0, 40000.0, doc="takeoff mass M (airframe + gear moving parts)"),
         "position": Text(default="long", doc="named takeoff position on the deck (deck.positions)"),
         "ref_mass_kg": Number("kg", 1000.0, 100000.0, doc="mass at which inertia_ref applies"),
@@ -51,7 +53,8 @@ SPEC = Section(
         "ground_effect": GROUND_EFFECT_SPEC,
         "gear": gear_mod.SPEC,
     },
-    data_file="su33.yaml",
+    data_file="aircraft/{aircraft}/airframe.yaml",
+    selects={"aircraft": ("type",)},
 )
 
 
