@@ -5,42 +5,16 @@
 #   ./skijump console lso --domain-id 7
 # The simulation never waits for the person: the lso node uses the latest console input at each step
 # (HOLD until LAUNCH).
+base: paper_sea_state_4.yaml
 name: human_lso
 description: >
   Su-33-class ski-jump takeoff from the Varyag (55 m ramp, 12 deg), carrier at 12.86 m/s in Sea State 4,
   full afterburner, stick pull at the ramp exit (pilot model); the launch decided by a person at the LSO
   console (./skijump console lso): HOLD until the person says LAUNCH, the LSO model advising.
-seed: 1
-carrier:
-  speed_mps: 12.86        # paper section 6.1
-  model: sea
-  sea_state: 4
-deck: {}                  # Kuznetsov/Varyag defaults: 12 deg, 55 m horizontal circular ramp
-airwake:                  # MIL-F-8785C airwake and bow up-gust (defaults), scaled with the wind over deck
-  natural_speed_mps: {value: 0.0, unit: m/s, source: "calm air: the paper gives only the carrier speed (12.86 m/s) as the wind over deck; the data file's 9.77 m/s is the Bales SS4 mean wind, which a swell sea does not need", tag: EST}
-aircraft:
-  mass_kg: {value: 33000.0, unit: kg, source: "DCS Su-33 M_max (datasheet 1.1): a fully loaded launch", tag: DOC}
-  position: paper         # 165 m to the lip: the datasheet's fit of the paper's timeline (deck_kuznetsov.yaml)
-  engine:
-    thrust_scale: {value: 0.82, unit: "-", source: "the paper's timeline implies a mean run acceleration of ~4.9 m/s^2 (datasheet 7), T/W ~0.53 at 33 t: 0.82 x the DCS table (installation, hot deck and the paper's unknown engine rating), tuned to ramp entry 6.7 s / exit 8.2 s", tag: EST}
-pilot:
-  throttle: 1.0           # full afterburner (Table 1)
-  pre_pull_stick: -0.6    # nose held down on the deck run and until the pull (paper 6.2: AoA near zero on deck)
-  mode: stick             # the pull: stick to pull_stick and held (paper: "pilot pulling stick")
-  pull_stick: 0.7         # 14 deg stabilator trailing edge up
-  pull_delay_s: 0.0       # B-/C-: pull at the ramp exit; 1.0 for B+/C+
-lso:
-  policy: safest          # bow_up (state B) / bow_down (state C) for Table 1
-  run_acceleration_m_s2: {value: 4.9, unit: m/s^2, source: "mean run acceleration of the paper's timeline (datasheet 7) for the predicted exit time", tag: EST}
-
-sim:
-  dt_s: 0.01              # macro step (exchange period); the aircraft sub-steps at 1 ms inside it
-  end_time_s: 26.0        # release by 6.8 s, deck exit ~8.2 s later, lowest point ~8-9 s after the exit
 clock:
   mode: paced             # a person is in the loop: 1x real time (a fraction, e.g. 0.5, gives more time to act)
   rate: 1.0
-  timeout_s: 10.0
-nodes:
+nodes:                    # the whole list (a list replaces the base's)
   - {name: carrier, kind: carrier}
   - {name: airwake, kind: airwake}
   - {name: aircraft, kind: aircraft}

@@ -1,54 +1,12 @@
 # Table 1 of Wang, Wang & Qu (2013), control mode C+: bow down at the ramp exit (state C), stick pulled 1 s after the ramp exit.
-# A copy of paper_sea_state_4.yaml with only name, description, lso.policy and pilot.pull_delay_s changed
-# (keep the physics in step with that file). Run all four and compare: ./skijump modes.
-# The paper's example (Wang, Wang & Qu 2013, section 6.1): Varyag deck, 55 m ramp, carrier at 12.86 m/s,
-# Sea State 4. Physics sections (aircraft engineer); the lead adds sim / clock / nodes.
-#
-# Calibration (in-process runner, seed 1), all on the paper's timeline (ramp entry 6.7 s, deck exit 8.2 s
-# after release, both timed at the main axles): the takeoff run is the datasheet's constant-acceleration fit
-# of that timeline (deck position "paper", 165 m, EST); the mean run acceleration it implies (~4.9 m/s^2) sets
-# the installed thrust at the DCS maximum mass 33 000 kg (DOC): 0.82 x the DCS full-afterburner table (EST).
-# Exit speed ~38.5 m/s relative to the deck (DOC: Kuznetsov clearance speed 120-140 km/h). Air: calm (the
-# paper states only the carrier speed, 12.86 m/s = 25 kn, which is then the wind over deck; its Sea State 4
-# deck motion is the long-period swell of carrier_motion, which needs no local wind): exit airspeed ~51 m/s.
-# Measured figures: tests/unit/test_runner.py and the engineer's report.
+# The paper's Sea State 4 example (paper_sea_state_4.yaml) with only the LSO policy and the pull delay
+# changed. Run all four and compare: ./skijump modes.
+base: paper_sea_state_4.yaml
 name: paper_c_plus
 description: >
   Table 1 mode C+: bow down at the ramp exit (state C), stick pulled 1 s after the ramp exit;
   otherwise the paper's Sea State 4 example (Varyag, 55 m ramp, carrier at 12.86 m/s, full afterburner).
-seed: 1
-carrier:
-  speed_mps: 12.86        # paper section 6.1
-  model: sea
-  sea_state: 4
-deck: {}                  # Kuznetsov/Varyag defaults: 12 deg, 55 m horizontal circular ramp
-airwake:                  # MIL-F-8785C airwake and bow up-gust (defaults), scaled with the wind over deck
-  natural_speed_mps: {value: 0.0, unit: m/s, source: "calm air: the paper gives only the carrier speed (12.86 m/s) as the wind over deck; the data file's 9.77 m/s is the Bales SS4 mean wind, which a swell sea does not need", tag: EST}
-aircraft:
-  mass_kg: {value: 33000.0, unit: kg, source: "DCS Su-33 M_max (datasheet 1.1): a fully loaded launch", tag: DOC}
-  position: paper         # 165 m to the lip: the datasheet's fit of the paper's timeline (deck_kuznetsov.yaml)
-  engine:
-    thrust_scale: {value: 0.82, unit: "-", source: "the paper's timeline implies a mean run acceleration of ~4.9 m/s^2 (datasheet 7), T/W ~0.53 at 33 t: 0.82 x the DCS table (installation, hot deck and the paper's unknown engine rating), tuned to ramp entry 6.7 s / exit 8.2 s", tag: EST}
 pilot:
-  throttle: 1.0           # full afterburner (Table 1)
-  pre_pull_stick: -0.6    # nose held down on the deck run and until the pull (paper 6.2: AoA near zero on deck)
-  mode: stick             # the pull: stick to pull_stick and held (paper: "pilot pulling stick")
-  pull_stick: 0.7         # 14 deg stabilator trailing edge up
   pull_delay_s: 1.0       # Table 1: 1 s after the ramp exit
 lso:
   policy: bow_down        # Table 1 state C: bow down at the exit
-  run_acceleration_m_s2: {value: 4.9, unit: m/s^2, source: "mean run acceleration of the paper's timeline (datasheet 7) for the predicted exit time", tag: EST}
-
-sim:
-  dt_s: 0.01              # macro step (exchange period); the aircraft sub-steps at 1 ms inside it
-  end_time_s: 26.0        # release by 6.8 s, deck exit ~8.2 s later, lowest point ~8-9 s after the exit
-clock:
-  mode: asap
-  timeout_s: 10.0
-nodes:
-  - {name: carrier, kind: carrier}
-  - {name: airwake, kind: airwake}
-  - {name: aircraft, kind: aircraft}
-  - {name: pilot, kind: pilot}
-  - {name: lso, kind: lso}
-  - {name: recorder, kind: recorder}

@@ -54,3 +54,28 @@ def test_unreadable_and_malformed_files(tmp_path: Path) -> None:
     bad.write_text("- just a list\n")
     with pytest.raises(ConfigError, match="must be a YAML mapping"):
         load_scenario(bad)
+
+
+# -- base scenarios ------------------------------------------------------------------------------------
+
+
+def test_a_variant_is_its_base_with_only_its_differences(tmp_path):
+    base = Path(__file__).resolve().parents[2] / "scenarios" / "paper_sea_state_4.yaml"
+    (tmp_path / "v.yaml").write_text(f"base: {base}\nname: v\naircraft: {{mass_kg: 30000}}\nlso: {{policy: bow_up}}\n")
+    a, b = load_scenario(base).to_dict(), load_scenario(tmp_path / "v.yaml").to_dict()
+    assert (b["name"], b["aircraft"]["mass_kg"], b["lso"]["policy"]) == ("v", 30000.0, "bow_up")
+    # everything else is the base's, nested sections merged key by key (the base's thrust_scale stays)
+    assert b["aircraft"]["engine"] == a["aircraft"]["engine"] and b["aircraft"]["position"] == a["aircraft"]["position"]
+    for key in a:
+        if key not in ("name", "aircraft", "lso"):
+            assert b[key] == a[key], key
+
+
+def test_base_cycles_and_bad_names_are_refused(tmp_path):
+    (tmp_path / "a.yaml").write_text("base: b.yaml\nname: a\n")
+    (tmp_path / "b.yaml").write_text("base: a.yaml\nname: b\n")
+    with pytest.raises(ConfigError, match="cycle"):
+        load_scenario(tmp_path / "a.yaml")
+    (tmp_path / "c.yaml").write_text("base: 3\nname: c\n")
+    with pytest.raises(ConfigError, match="base"):
+        load_scenario(tmp_path / "c.yaml")

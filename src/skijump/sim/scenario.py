@@ -151,9 +151,44 @@ def validate_scenario(doc: Any, source: str = "scenario") -> Config:
 
 
 def load_scenario(path: str | Path) -> Config:
-    """Read and validate a scenario file."""
+    """Read and validate a scenario file (with its ``base:`` scenarios, see :func:`resolve_base`)."""
     p = Path(path)
-    return validate_scenario(load_yaml(p, "scenario"), str(p))
+    return validate_scenario(resolve_base(load_yaml(p, "scenario"), p), str(p))
+
+
+MAX_BASE_DEPTH = 8
+
+
+def resolve_base(doc: Any, path: Path, chain: tuple[Path, ...] = ()) -> Any:
+    """The document with its ``base:`` scenario (a file name relative to ``path``'s folder) merged in:
+    the base's sections, overridden key by key by this file's (mappings merge recursively; a number,
+    a number with provenance ``{value, unit, source, tag}``, a string or a list replaces the base's)."""
+    if not isinstance(doc, Mapping) or "base" not in doc:
+        return doc
+    base = doc["base"]
+    if not isinstance(base, str) or not base:
+        raise ConfigError("base", f"{base!r} is not a scenario file name")
+    here = path.resolve()
+    target = (here.parent / base).resolve()
+    if target in (*chain, here):
+        raise ConfigError("base", f"{base!r} names a scenario that is already among its bases (a cycle)")
+    if len(chain) >= MAX_BASE_DEPTH:
+        raise ConfigError("base", f"more than {MAX_BASE_DEPTH} nested base scenarios")
+    parent = resolve_base(load_yaml(target, "base scenario"), target, (*chain, here))
+    if not isinstance(parent, Mapping):
+        raise ConfigError("base", f"base scenario {target} must be a YAML mapping of sections")
+    return _merge(parent, {k: v for k, v in doc.items() if k != "base"})
+
+
+def _merge(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
+    out = dict(base)
+    for key, value in over.items():
+        old = out.get(key)
+        if isinstance(value, Mapping) and isinstance(old, Mapping) and "value" not in value and "value" not in old:
+            out[key] = _merge(old, value)
+        else:
+            out[key] = value
+    return out
 
 
 def scenario_text(cfg: Config) -> str:
