@@ -43,9 +43,9 @@ from skijump.errors import ConfigError
 DATA_DIR = Path(__file__).resolve().parent / "data"
 TAGS = ("DOC", "REC", "EST")
 
-DATA_CONTEXT_DEFAULTS: dict[str, str] = {}
-"""Default of each data-file placeholder (``{aircraft}``, ``{carrier}``), set by the module that
-declares the selecting field (:mod:`skijump.models.catalog`)."""
+DATA_CONTEXT_DEFAULTS: dict[str, str] = {"aircraft": "su33", "carrier": "kuznetsov"}
+"""Default of each data-file placeholder: the aircraft and carrier types a scenario gets when it
+names none (folders of ``data/aircraft`` and ``data/carriers``; :mod:`skijump.models.catalog`)."""
 DATA_CONTEXT: ContextVar[dict[str, str]] = ContextVar("skijump_data_context", default={})  # noqa: B039
 """The placeholders selected by the section being validated (set by ``Section.selects``)."""
 
@@ -257,6 +257,30 @@ class Text(Spec):
 
     def describe(self) -> str:
         return "a string"
+
+
+@dataclass(frozen=True)
+class MapOf(Spec):
+    """A mapping of names (a letter, then letters, digits or ``_``) to items each validated by ``item``,
+    with 1 to ``max_len`` entries; given in a scenario, it replaces the data file's mapping."""
+
+    item: Spec
+    max_len: int = 100
+    default: Any = REQUIRED
+    doc: str = ""
+
+    def validate(self, value: Any, path: str) -> Config:
+        if not isinstance(value, Mapping) or not 1 <= len(value) <= self.max_len:
+            raise ConfigError(path, f"{_short(value)} is not a mapping of 1 to {self.max_len} names")
+        out = {}
+        for key, v in value.items():
+            if not isinstance(key, str) or not key.isidentifier() or key in _RESERVED:
+                raise ConfigError(path, f"{key!r} is not a valid name (a letter, then letters, digits, '_')")
+            out[key] = self.item.validate(v, _join(path, key))
+        return Config(out, path)
+
+    def describe(self) -> str:
+        return f"a mapping of names to {self.item.describe()}"
 
 
 @dataclass(frozen=True)

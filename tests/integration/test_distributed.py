@@ -1,4 +1,5 @@
-"""The paper's scenario distributed over six node processes equals the in-process run."""
+"""The paper's scenario, and the MiG-29K from INS Vikramaditya (another aircraft and carrier, as data),
+distributed over six node processes equal the in-process run."""
 
 from __future__ import annotations
 
@@ -16,12 +17,18 @@ from skijump.tools.inprocess import run_in_process
 ROOT = Path(__file__).resolve().parents[2]
 
 
-@pytest.fixture(scope="module")
-def short_paper(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The default scenario cut at 16 s: release (~6.8 s), deck run, ramp and exit (~15 s) included."""
-    doc = yaml.safe_load((ROOT / "scenarios" / "paper_sea_state_4.yaml").read_text())
-    doc["sim"]["end_time_s"] = 16.0
-    return write_scenario(tmp_path_factory.mktemp("paper") / "paper16.yaml", doc)
+# scenario, end time: release, deck run, ramp and exit included (paper: release ~6.8 s, exit ~15 s;
+# MiG-29K: release ~9.0 s, exit ~13.9 s)
+CASES = [("paper_sea_state_4", 16.0), ("mig29k_vikramaditya", 15.0)]
+
+
+@pytest.fixture(params=CASES, ids=[c[0] for c in CASES])
+def short_paper(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The scenario cut at its end time."""
+    name, end = request.param
+    doc = yaml.safe_load((ROOT / "scenarios" / f"{name}.yaml").read_text())
+    doc["sim"]["end_time_s"] = end
+    return write_scenario(tmp_path_factory.mktemp(name) / f"{name}.yaml", doc)
 
 
 def test_distributed_run_equals_in_process_run(short_paper: Path, tmp_path: Path, domain_id: int) -> None:
@@ -41,7 +48,7 @@ def test_distributed_run_equals_in_process_run(short_paper: Path, tmp_path: Path
     assert len(a) == len(b)
     assert a == b
 
-    n = step_count(16.0, dt_to_ns(scenario.sim.dt_s))
+    n = step_count(scenario.sim.end_time_s, dt_to_ns(scenario.sim.dt_s))
     for topic in ("/clock", "/lockstep/tick", "/carrier/deck_state", "/aircraft/state", "/aircraft/gear"):
         assert dist.counts[topic] == n + 1, topic
     for topic in ("/airwake/wind", "/pilot/input", "/lso/launch_command", "/lso/status"):

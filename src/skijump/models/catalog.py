@@ -19,10 +19,6 @@ def _types(kind: str) -> tuple[str, ...]:
 
 AIRCRAFT_TYPES = _types("aircraft")
 CARRIER_TYPES = _types("carriers")
-DEFAULT_AIRCRAFT = "su33"
-DEFAULT_CARRIER = "kuznetsov"
 
-AIRCRAFT_TYPE = Choice(AIRCRAFT_TYPES, default=DEFAULT_AIRCRAFT, doc="aircraft type: a folder of data/aircraft")
-CARRIER_TYPE = Choice(CARRIER_TYPES, default=DEFAULT_CARRIER, doc="carrier type: a folder of data/carriers")
-
-DATA_CONTEXT_DEFAULTS.update(aircraft=DEFAULT_AIRCRAFT, carrier=DEFAULT_CARRIER)
+AIRCRAFT_TYPE = Choice(AIRCRAFT_TYPES, default=DATA_CONTEXT_DEFAULTS["aircraft"], doc="aircraft type: a folder of data/aircraft")
+CARRIER_TYPE = Choice(CARRIER_TYPES, default=DATA_CONTEXT_DEFAULTS["carrier"], doc="carrier type: a folder of data/carriers")

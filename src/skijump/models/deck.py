@@ -44,7 +44,7 @@ import numpy as np
 
 from skijump.compiled import kernel
 from skijump.errors import ConfigError
-from skijump.params import Choice, Number, Section
+from skijump.params import Choice, MapOf, Number, Section
 
 # ---------------------------------------------------------------------------------------------
 # Ramp profiles: height p(u) above the flat deck at horizontal distance u from the ramp entry.
@@ -172,15 +172,9 @@ def register_profile(name: str, cls: type[RampProfile]) -> None:
 
 # ---------------------------------------------------------------------------------------------
 
-POSITIONS = Section(
-    "named takeoff positions: run length (m, along x_S) from the main-wheel axles at the holdback to the lip",
-    {
-        "short": Number("m", 10.0, 400.0, doc="forward positions (DCS RunWays, +-6..7 deg off the axis)"),
-        "short_j15": Number("m", 10.0, 400.0, doc="J-15 short position as quoted in the press"),
-        "long": Number("m", 10.0, 400.0, doc="aft position (DCS RunWays)"),
-        "long_max": Number("m", 10.0, 400.0, doc="farthest aft position (DCS RunWays)"),
-        "paper": Number("m", 10.0, 400.0, doc="run implied by the paper's timeline (constant-acceleration fit)"),
-    },
+POSITIONS = MapOf(
+    Number("m", 10.0, 400.0),
+    doc="named takeoff positions: run length (m, along x_S) from the main-wheel axles at the holdback to the lip",
 )
 
 SPEC = Section(

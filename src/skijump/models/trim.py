@@ -33,6 +33,8 @@ from skijump.models.gear import L_EX, L_EZ, L_GX, L_GZ, L_MAIN
 from skijump.models.states import CarrierState
 
 N_CONTINUATION = 3  # thrust steps 0 -> throttle (Powell's method converges from each previous solution)
+MAX_HALVINGS = 6  # a step that does not converge is halved, at most this many times in all
+RESIDUAL_TOL = 1e-6  # largest acceleration of a trimmed state, m/s^2 or rad/s^2
 
 
 class TrimError(SkijumpError):
@@ -99,25 +101,38 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
             r.insert(0, f[3])
         return r
 
-    with_hb = False
-    res = [math.inf]
-    for k in range(N_CONTINUATION + 1):
-        thr = throttle * k / N_CONTINUATION
+    def solve(u, thr: float):
+        """(solution, holdback engaged, converged) at throttle thr, starting from u."""
         sol = root(lambda v: resid([*list(v), 0.0], thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
         u4 = list(sol.x)
         y = _state(model, [*u4, 0.0], x_start, frozen.R_IS, np.zeros(3))
         fx = model.derivatives(y, cs, wind, model.controls(thr, stick_pitch, 0.0, False))[3]
-        with_hb = fx > 0.0
-        if with_hb:
+        hb = fx > 0.0
+        if hb:
             e0 = u[4] if u[4] > 0.0 else model.M * fx / (n_main * model.k_hb)
             sol = root(lambda v: resid(v, thr, True), [*u[:4], e0], method="hybr", options={"xtol": 1e-13})
-            u = list(sol.x)
+            u_new = list(sol.x)
         else:
-            u = [*u4, 0.0]
-        res = resid(u, thr, with_hb)
-        if not sol.success or max(abs(v) for v in res) > 1e-6:
-            raise TrimError(f"holdback trim did not converge at throttle {thr:g} "
-                            f"(residual {max(abs(v) for v in res):.3g}): {sol.message}")
+            u_new = [*u4, 0.0]
+        worst = max(abs(v) for v in resid(u_new, thr, hb))
+        # trimmed: every acceleration below 1e-6 (m/s^2, rad/s^2); Powell's method may stall at that
+        # level near a strut's top-out stop (a kink) and report no progress although it is there
+        return u_new, hb, worst <= RESIDUAL_TOL, worst, sol.message
+
+    # continuation in thrust: N_CONTINUATION equal steps, each halved (up to MAX_HALVINGS times) when
+    # Powell's method does not converge from the previous solution
+    with_hb = False
+    done, pending = 0.0, [throttle * k / N_CONTINUATION for k in range(N_CONTINUATION + 1)]
+    while pending:
+        thr = pending[0]
+        u_try, hb, ok, worst, message = solve(u, thr)
+        if ok:
+            u, with_hb, done = u_try, hb, thr
+            pending.pop(0)
+        elif len(pending) < N_CONTINUATION + 1 + MAX_HALVINGS and thr > done:
+            pending.insert(0, 0.5 * (done + thr))
+        else:
+            raise TrimError(f"holdback trim did not converge at throttle {thr:g} (residual {worst:.3g}): {message}")
     e = u[4] if with_hb else 0.0
     # place on the real carrier: attitude relative to S as trimmed, omega_BI = omega_SI
     y0 = _state(model, u, x_start, carrier0.R_IS, carrier0.omega_S)
