@@ -28,6 +28,7 @@ from scipy.optimize import root
 from skijump.compiled import kernel
 from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, stage_at
+from skijump.models.aircraft.dynamics import rhs
 from skijump.models.frames import euler_to_matrix, matrix_to_quat, rot_y
 from skijump.models.gear import L_EX, L_EZ, L_GX, L_GZ, L_MAIN
 from skijump.models.states import CarrierState
@@ -51,6 +52,24 @@ def _frozen_carrier(c: CarrierState) -> CarrierState:
 def _state(model: Aircraft, u, x_start: float, R_IS, omega_S) -> np.ndarray:
     return holdback_state(np.asarray(u[:4], dtype=float), x_start, np.asarray(R_IS, dtype=float),
                           np.asarray(omega_S, dtype=float), model.kernel.legs, model.main_legs[0])
+
+
+@kernel
+def holdback_residual(K, u, x_start, R_IS, stage, wind, u_ctl, i_leg, i_nose, i_main, out):
+    """The accelerations that vanish at the trim (into ``out``): with the holdback engaged (5 unknowns,
+    u[4] its stretch e) x'', then z'', q', the nose and main stroke accelerations; released, the last four."""
+    legs = K.legs
+    n = legs.shape[0]
+    y = holdback_state(u, x_start, R_IS, np.zeros(3), legs, i_leg)
+    with_holdback = out.shape[0] == 5
+    anchors = np.full(n, x_start - (u[4] if with_holdback else 0.0))
+    dy = np.empty(y.shape[0])
+    rhs(K, y, stage, wind, u_ctl, anchors, dy, np.empty(2 * n), np.empty(0))
+    k = 0
+    if with_holdback:
+        out[0] = dy[3]
+        k = 1
+    out[k], out[k + 1], out[k + 2], out[k + 3] = dy[5], dy[11], dy[i_nose], dy[i_main]
 
 
 @kernel
@@ -91,15 +110,13 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     u = [flat - 0.5 * (nose.gz + main.gz), 0.0,
          nose.strut.static_stroke(W * (-xm) / (xn - xm)), main.strut.static_stroke((1.0 / n_main) * W * xn / (xn - xm)), 0.0]
 
+    R_IS, K, i_leg = np.asarray(frozen.R_IS, dtype=float), model.kernel, model.main_legs[0]
+
     def resid(u, thr: float, with_holdback: bool):
-        e = u[4] if with_holdback else 0.0
-        y = _state(model, u, x_start, frozen.R_IS, np.zeros(3))
-        f = model.derivatives(y, cs, wind, model.controls(thr, stick_pitch, 0.0, with_holdback),
-                              model.anchors(x_start - e))
-        r = [f[5], f[11], f[i_nose], f[i_main]]
-        if with_holdback:
-            r.insert(0, f[3])
-        return r
+        ctl = model.controls(thr, stick_pitch, 0.0, with_holdback).array()
+        out = np.empty(5 if with_holdback else 4)
+        holdback_residual(K, np.asarray(u, dtype=float), x_start, R_IS, cs, wind, ctl, i_leg, i_nose, i_main, out)
+        return out
 
     def solve(u, thr: float):
         """(solution, holdback engaged, converged) at throttle thr, starting from u."""
