@@ -31,8 +31,19 @@ STAGE_WIDTH = 24
 
 def carrier_row(c: CarrierState) -> np.ndarray:
     """The input row of a carrier state (a_I, not a_S, at ``C_ACC``)."""
-    return np.concatenate((c.R_SI.ravel(), c.omega_S, c.omega_dot_S, c.acceleration_I, c.velocity_I,
-                           c.position_I)).astype(float)
+    row = np.empty(STAGE_WIDTH)
+    _fill_row(np.asarray(c.R_IS, dtype=float), c.omega_S, c.omega_dot_S, c.acceleration_I, c.velocity_I,
+              c.position_I, row)
+    return row
+
+
+@kernel
+def _fill_row(R_IS, omega, domega, acc, vel, pos, row):
+    for i in range(3):
+        for k in range(3):
+            row[C_R + 3 * i + k] = R_IS[k, i]  # R_SI = R_IS^T
+        row[C_OMEGA + i], row[C_DOMEGA + i] = omega[i], domega[i]
+        row[C_ACC + i], row[C_VEL + i], row[C_POS + i] = acc[i], vel[i], pos[i]
 
 
 @kernel

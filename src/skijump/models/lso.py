@@ -204,8 +204,9 @@ class Lso:
         if c.policy == "immediate":
             return True, "ready, gates passed"
         _, pp, pr, ph = self.pred
-        sig_p = float(np.std(self.pitch)) if self.pitch else 0.0
-        sig_r = float(np.std(np.diff(self.pitch))) / self.ts if len(self.pitch) > 2 else 0.0
+        rec = np.asarray(self.pitch)
+        sig_p = float(rec.std()) if len(rec) else 0.0
+        sig_r = float(np.diff(rec).std()) / self.ts if len(rec) > 2 else 0.0
         k = c.rate_fraction
         if c.policy == "bow_up":
             return (pr >= k * sig_r, "predicted bow up at exit" if pr >= k * sig_r else "waiting for bow up at exit")

@@ -22,6 +22,7 @@ import numpy as np
 
 from skijump.models.aircraft import dynamics as dyn
 from skijump.models.aircraft import integration as integ
+from skijump.models.aircraft.dynamics import U_DA, U_DS, U_HOLDBACK, U_THROTTLE
 from skijump.models.aircraft.model import Aircraft, Controls, stage_at
 from skijump.models.aircraft.records import aircraft_state, gear_state
 from skijump.models.carrier_extrapolation import C_POS, C_R, STAGE_WIDTH, carrier_row
@@ -47,6 +48,7 @@ class TakeoffDynamics:
         self.diag = np.empty(dyn.diagnostics_size(model.n_legs))
         self._crossings = np.empty((2, 2))
         self._stage = np.empty(STAGE_WIDTH)
+        self._u = np.empty(dyn.U_WIDTH)
         self._weight = model.M * model.g
         self._throttle = 1.0
         self._h_max = -math.inf
@@ -91,16 +93,21 @@ class TakeoffDynamics:
             self.phase_code = integ.DECK_RUN
             events.append(Event(self.t, "release"))
         self._throttle = throttle
-        u = model.controls(throttle, stick_pitch, stick_roll, self.phase_code == integ.HOLDBACK).array()
+        u = self._u
+        u[U_THROTTLE] = throttle
+        u[U_DS], u[U_DA] = model.surfaces(stick_pitch, stick_roll)
+        u[U_HOLDBACK] = 1.0 if self.phase_code == integ.HOLDBACK else 0.0
         c = carrier_row(carrier)
         wind = np.asarray(wind_I, dtype=float)
+        phase = self.phase_code
         self.phase_code, low = integ.advance(model.kernel, self.y, self.t, dt, n, c, wind, u, self.anchors,
-                                                     self.phase_code, self.diag, self._crossings, self._stage)
-        for k, kind, detail in ((integ.CROSS_ENTRY, "ramp_entry", "main axles at the ramp entry"),
-                                (integ.CROSS_EXIT, "ramp_exit", "main axles past the lip (deck exit)")):
-            te, speed = self._crossings[k]
-            if math.isfinite(te):
-                events.append(Event(float(te), kind, float(speed), detail))
+                                             phase, self.diag, self._crossings, self._stage)
+        if self.phase_code != phase:
+            for k, kind, detail in ((integ.CROSS_ENTRY, "ramp_entry", "main axles at the ramp entry"),
+                                    (integ.CROSS_EXIT, "ramp_exit", "main axles past the lip (deck exit)")):
+                te, speed = self._crossings[k]
+                if math.isfinite(te):
+                    events.append(Event(float(te), kind, float(speed), detail))
         self.t += dt
         stage = self._stage
         self._track(stage, events)
