@@ -30,7 +30,7 @@ Example::
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Mapping
+from collections.abc import Collection, Iterator, Mapping
 from contextvars import ContextVar
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -211,9 +211,9 @@ class Vector(Spec):
 
 @dataclass(frozen=True)
 class Choice(Spec):
-    """One of a fixed set of strings."""
+    """One of a set of strings (a tuple, or a registry's live ``keys()`` view)."""
 
-    choices: tuple[str, ...]
+    choices: Collection[str]
     default: Any = REQUIRED
     doc: str = ""
 

@@ -47,7 +47,7 @@ from skijump.errors import ConfigError
 from skijump.models.deck import Deck
 from skijump.models.states import CarrierState, WindSample
 from skijump.models.turbulence import GridProcess, grid_sample
-from skijump.params import Number, Section, Vector
+from skijump.params import Choice, Number, Section, Vector
 
 FT = 0.3048  # m per ft
 COMPONENTS = ("natural", "free_air", "steady", "periodic", "random", "bow_gust")
@@ -57,9 +57,21 @@ SCALES = Section(
     {name: Number("-", 0.0, 10.0, default=1.0) for name in COMPONENTS},
 )
 
+AIRWAKE_MODELS: dict[str, type] = {}
+"""Airwake model registry: name -> class with ``from_config(cfg, deck, ship_speed, seed, pitch)`` and
+``wind(t, point_I, carrier)`` (filled below: "mil_f_8785c"; :func:`register_airwake_model` adds one)."""
+
+
+def register_airwake_model(name: str, cls: type) -> None:
+    """Plug in another airwake model, selectable as ``airwake.model: <name>``."""
+    AIRWAKE_MODELS[name] = cls
+
+
 SPEC = Section(
     "carrier airwake and natural wind",
     {
+        "model": Choice(AIRWAKE_MODELS.keys(), default="mil_f_8785c",
+                        doc="airwake model (AIRWAKE_MODELS): MIL-F-8785C components and the bow gust"),
         "scale": SCALES,
         "natural_speed_mps": Number("m/s", 0.0, 40.0, doc="natural wind speed V_n"),
         "natural_from_deg": Number("deg", -180.0, 180.0, doc="direction the wind comes from, re the course"),
@@ -264,3 +276,6 @@ class Airwake:
     def wind_over_deck(self) -> float:
         """Mean wind over deck WOD (m/s): ship speed relative to the natural wind, horizontal."""
         return self.wod
+
+
+register_airwake_model("mil_f_8785c", Airwake)

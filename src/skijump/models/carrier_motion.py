@@ -36,6 +36,7 @@ References: Jensen, Mansour & Olsen (2004); Fossen, Handbook of Marine Craft Hyd
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 
@@ -75,12 +76,22 @@ DECK_SPECTRUM = Section(
     data_file="deck_motion_spectrum.yaml",
 )
 
+MOTION_MODELS: dict[str, Callable[..., CarrierMotion]] = {}
+"""Carrier-motion model registry: name -> builder(cfg, rng, h_cm) of a :class:`CarrierMotion`
+(filled below: "still", "sea", "spectrum"; :func:`register_motion_model` adds one)."""
+
+
+def register_motion_model(name: str, builder: Callable[..., CarrierMotion]) -> None:
+    """Plug in another carrier-motion model, selectable as ``carrier.model: <name>``."""
+    MOTION_MODELS[name] = builder
+
+
 SPEC = Section(
     "carrier motion (sea-state driven random deck motion)",
     {
         "type": CARRIER_TYPE,
         "speed_mps": Number("m/s", 0.0, 20.0, doc="ship speed U along its mean course"),
-        "model": Choice(("still", "sea", "spectrum"), doc="motion model"),
+        "model": Choice(MOTION_MODELS.keys(), doc="motion model (MOTION_MODELS)"),
         "sea_state": Number("-", 3, 6, integer=True, doc="Bales sea state"),
         "spectrum": Choice(("ittc", "jonswap"), doc="wave spectrum family"),
         "hs_m": Number("m", 0.0, 20.0, doc="significant wave height; 0 = the sea state's mean"),
@@ -165,10 +176,14 @@ class CarrierMotion:
         waterline, default the deck data file's value (pass ``Deck``'s to stay consistent)."""
         h_cm = _cm_height_default() if cm_height_wl is None else cm_height_wl
         rng = np.random.default_rng(np.random.SeedSequence([int(seed), 0x5EA]))
-        if cfg.model == "still":
-            return cls(cfg.speed_mps, np.zeros(0), np.zeros((3, 0)), np.zeros((3, 0)), h_cm)
-        if cfg.model == "spectrum":
-            return cls._from_deck_spectrum(cfg, rng, h_cm)
+        return MOTION_MODELS[cfg.model](cfg, rng, h_cm)
+
+    @classmethod
+    def _still(cls, cfg, rng, h_cm: float) -> CarrierMotion:
+        return cls(cfg.speed_mps, np.zeros(0), np.zeros((3, 0)), np.zeros((3, 0)), h_cm)
+
+    @classmethod
+    def _from_sea(cls, cfg, rng, h_cm: float) -> CarrierMotion:
         if cfg.omega_max_rps <= cfg.omega_min_rps:
             from skijump.errors import ConfigError
 
@@ -259,3 +274,8 @@ class CarrierMotion:
         if m0 <= 0.0:
             return 0.0, 0.0
         return 2.0 * math.sqrt(m0), m1 / m0
+
+
+register_motion_model("still", CarrierMotion._still)
+register_motion_model("sea", CarrierMotion._from_sea)
+register_motion_model("spectrum", CarrierMotion._from_deck_spectrum)

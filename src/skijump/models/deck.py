@@ -184,7 +184,7 @@ SPEC = Section(
         "ramp_length_m": Number("m", 1.0, 150.0, doc="ramp length, measured as ramp_length_measure says"),
         "ramp_length_measure": Choice(("horizontal", "arc"), default="horizontal",
                                       doc="ramp_length_m is the horizontal projection or the arc length"),
-        "profile": Choice(tuple(PROFILES), default="circular", doc="ramp profile"),
+        "profile": Choice(PROFILES.keys(), default="circular", doc="ramp profile (PROFILES)"),
         "deck_height_wl_m": Number("m", 1.0, 40.0, doc="flat deck height above the waterline"),
         "cm_height_wl_m": Number("m", -20.0, 30.0, doc="carrier centre of motion S above the waterline"),
         "lip_x_m": Number("m", 1.0, 300.0, doc="x_S of the ramp lip (ahead of the centre of motion)"),

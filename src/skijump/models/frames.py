@@ -120,13 +120,15 @@ def matrix_to_quat(R: Vec) -> Vec:
     return -q if q[0] < 0 else q
 
 
+@kernel
+def quat_rows(q0: float, q1: float, q2: float, q3: float) -> tuple[float, ...]:
+    """Rotation matrix (row-major, 9 values) of the quaternion (w, x, y, z), taken as unit."""
+    return (1.0 - 2.0 * (q2 * q2 + q3 * q3), 2.0 * (q1 * q2 - q0 * q3), 2.0 * (q1 * q3 + q0 * q2),
+            2.0 * (q1 * q2 + q0 * q3), 1.0 - 2.0 * (q1 * q1 + q3 * q3), 2.0 * (q2 * q3 - q0 * q1),
+            2.0 * (q1 * q3 - q0 * q2), 2.0 * (q2 * q3 + q0 * q1), 1.0 - 2.0 * (q1 * q1 + q2 * q2))
+
+
 def quat_to_matrix(q: Vec) -> Vec:
     """Rotation matrix of the unit quaternion ``(w, x, y, z)`` (rotated-frame to reference-frame)."""
-    w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    w, x, y, z = (float(v) for v in np.asarray(q, dtype=float) / np.linalg.norm(q))
+    return np.array(quat_rows(w, x, y, z)).reshape(3, 3)

@@ -29,7 +29,7 @@ import numpy as np
 
 from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, TakeoffDynamics
-from skijump.models.airwake import Airwake
+from skijump.models.airwake import AIRWAKE_MODELS, Airwake
 from skijump.models.carrier_motion import CarrierMotion
 from skijump.models.deck import Deck
 from skijump.models.lso import Lso
@@ -66,7 +66,8 @@ class World:
     def airwake(self) -> Airwake:
         sc = self.scenario
         pitch = self.motion.pitch_amplitude_frequency()
-        return Airwake.from_config(sc.airwake, self.deck, sc.carrier.speed_mps, int(sc.seed), pitch)
+        model = AIRWAKE_MODELS[sc.airwake.model]
+        return model.from_config(sc.airwake, self.deck, sc.carrier.speed_mps, int(sc.seed), pitch)  # type: ignore[no-any-return]
 
 
 def build_deck(scenario) -> Deck:

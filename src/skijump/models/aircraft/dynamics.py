@@ -55,6 +55,7 @@ from skijump.compiled import kernel
 from skijump.models.aero import AeroTables, EngineTables, aero_forces, engine_force_moment, engine_thrust
 from skijump.models.carrier_extrapolation import C_ACC, C_DOMEGA, C_OMEGA, C_POS, C_R, C_VEL
 from skijump.models.deck import D_LIP_X, D_STERN_X, deck_surface_z, deck_tyre_contact
+from skijump.models.frames import quat_rows
 from skijump.models.gear import (
     L_EX,
     L_EY,
@@ -103,14 +104,6 @@ class AircraftKernel(NamedTuple):
     engine: EngineTables
     legs: np.ndarray
     deck: np.ndarray
-
-
-@kernel
-def quat_rows(q0, q1, q2, q3):
-    """R_IB (row-major, 9 values) of the quaternion (w, x, y, z), taken as unit."""
-    return (1.0 - 2.0 * (q2 * q2 + q3 * q3), 2.0 * (q1 * q2 - q0 * q3), 2.0 * (q1 * q3 + q0 * q2),
-            2.0 * (q1 * q2 + q0 * q3), 1.0 - 2.0 * (q1 * q1 + q3 * q3), 2.0 * (q2 * q3 - q0 * q1),
-            2.0 * (q1 * q3 - q0 * q2), 2.0 * (q2 * q3 + q0 * q1), 1.0 - 2.0 * (q1 * q1 + q2 * q2))
 
 
 @kernel

@@ -19,9 +19,10 @@ import math
 import numpy as np
 
 from skijump.compiled import kernel
-from skijump.models.aircraft.dynamics import quat_rows, rhs
+from skijump.models.aircraft.dynamics import rhs
 from skijump.models.carrier_extrapolation import C_POS, C_R, carrier_stages
 from skijump.models.deck import D_ENTRY_X, D_LIP_X
+from skijump.models.frames import quat_rows
 from skijump.models.gear import L_EX, L_EY, L_EZ, L_GX, L_GY, L_GZ, L_MAIN, L_R
 
 # phase codes: the index into skijump.models.states.PHASES
