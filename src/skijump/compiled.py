@@ -16,7 +16,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 _ROOT = Path(__file__).resolve().parents[2]
 
@@ -36,7 +36,7 @@ F = TypeVar("F", bound=Callable[..., Any])
 def kernel(fn: F) -> F:
     """Compile ``fn`` in nopython mode, cached on disk, IEEE semantics (no fastmath: results equal
     the reference arithmetic, so the distributed and in-process runs stay byte-identical)."""
-    return numba.njit(cache=True, fastmath=False, nogil=True)(fn)  # type: ignore[no-any-return]
+    return cast(F, numba.njit(cache=True, fastmath=False, nogil=True)(fn))
 
 
 def is_compiled(fn: Any) -> bool:

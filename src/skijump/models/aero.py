@@ -295,16 +295,16 @@ class Aerodynamics:
 
     def coefficients(self, alpha: float, d_s: float, qhat: float, h_over_b: float) -> tuple[float, float, float]:
         """(CL, CD, Cm) at alpha (rad), stabilator d_s (rad), qhat = c q/(2V), h/b."""
-        return aero_coefficients(self.tables, alpha, d_s, qhat, h_over_b)  # type: ignore[no-any-return]
+        return aero_coefficients(self.tables, alpha, d_s, qhat, h_over_b)
 
     def ground_effect(self, h_over_b: float) -> tuple[float, float]:
         """(k_CL, k_CDi) at h/b."""
-        return ground_effect_factors(self.tables, h_over_b)  # type: ignore[no-any-return]
+        return ground_effect_factors(self.tables, h_over_b)
 
     def forces(self, u: float, v: float, w: float, p: float, q: float, r: float, rho: float,
                h_over_b: float, d_s: float, d_a: float) -> tuple[float, ...]:
         """(Fx, Fy, Fz, Mx, My, Mz) in B (N, N m), then (V, alpha, beta, CL, CD)."""
-        return aero_forces(self.tables, u, v, w, p, q, r, rho, h_over_b, d_s, d_a)  # type: ignore[no-any-return]
+        return aero_forces(self.tables, u, v, w, p, q, r, rho, h_over_b, d_s, d_a)
 
 
 class Engine:
@@ -317,4 +317,4 @@ class Engine:
         return float(engine_thrust(self.tables, airspeed, throttle))
 
     def force_moment(self, T: float) -> tuple[float, float, float]:
-        return engine_force_moment(self.tables, T)  # type: ignore[no-any-return]
+        return engine_force_moment(self.tables, T)

@@ -38,7 +38,7 @@ built in the constructor from the seed; wind() has no state.
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -57,12 +57,12 @@ SCALES = Section(
     {name: Number("-", 0.0, 10.0, default=1.0) for name in COMPONENTS},
 )
 
-AIRWAKE_MODELS: dict[str, type] = {}
+AIRWAKE_MODELS: dict[str, Any] = {}
 """Airwake model registry: name -> class with ``from_config(cfg, deck, ship_speed, seed, pitch)`` and
 ``wind(t, point_I, carrier)`` (filled below: "mil_f_8785c"; :func:`register_airwake_model` adds one)."""
 
 
-def register_airwake_model(name: str, cls: type) -> None:
+def register_airwake_model(name: str, cls: Any) -> None:
     """Plug in another airwake model, selectable as ``airwake.model: <name>``."""
     AIRWAKE_MODELS[name] = cls
 
@@ -262,7 +262,7 @@ class Airwake:
         return np.array(bow_gust(self.kernel, x_S, z_S))
 
     def free_air_I(self, t: float, point_I) -> np.ndarray:
-        return free_air(self.kernel, t, np.asarray(point_I, dtype=float))  # type: ignore[no-any-return]
+        return free_air(self.kernel, t, np.asarray(point_I, dtype=float))
 
     # -- the wind --------------------------------------------------------------------------------
 

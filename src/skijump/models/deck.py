@@ -112,6 +112,10 @@ class RampProfile:
 
     KIND: float
     length: float  # horizontal length L, m
+
+    def __init__(self, length: float, exit_angle: float, measure: str) -> None:  # pragma: no cover - abstract
+        raise NotImplementedError
+
     exit_angle: float  # theta_e, rad
     lip_height: float  # p(L), m
     constant: float

@@ -98,7 +98,7 @@ class ARPredictor:
         last = np.asarray(x[-self.p:], dtype=float)
         if len(last) < self.p:  # a record shorter than the order: the missing values at the mean
             last = np.concatenate((np.full(self.p - len(last), self.mean), last))
-        return ar_iterate(self.a, self.mean, last, n)  # type: ignore[no-any-return]
+        return ar_iterate(self.a, self.mean, last, n)
 
 
 class Lso:

@@ -54,7 +54,8 @@ def schedule(dt: float, n_steps: int, observe: Callable[[int, StepOutputs], None
     ``steppers`` = (carrier, airwake, pilot, lso, aircraft), as in :mod:`skijump.sim.steppers`.
     """
     carrier_s, airwake_s, pilot_s, lso_s, aircraft_s = steppers
-    ac, gear, pending = aircraft_s.state, aircraft_s.gear, []
+    ac, gear = aircraft_s.state, aircraft_s.gear
+    pending: list[Event] = []
     k = 0
     while True:
         t = k * dt

@@ -67,7 +67,7 @@ class World:
         sc = self.scenario
         pitch = self.motion.pitch_amplitude_frequency()
         model = AIRWAKE_MODELS[sc.airwake.model]
-        return model.from_config(sc.airwake, self.deck, sc.carrier.speed_mps, int(sc.seed), pitch)  # type: ignore[no-any-return]
+        return model.from_config(sc.airwake, self.deck, sc.carrier.speed_mps, int(sc.seed), pitch)
 
 
 def build_deck(scenario) -> Deck:
@@ -80,7 +80,7 @@ def build_carrier_motion(scenario) -> CarrierMotion:
 
 def build_airwake(scenario, deck: Deck, motion: CarrierMotion) -> Airwake:
     w = World(scenario)
-    w.deck, w.motion = deck, motion  # type: ignore[misc]
+    w.deck, w.motion = deck, motion
     return w.airwake
 
 
