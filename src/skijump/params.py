@@ -32,9 +32,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from skijump.errors import ConfigError
+from skijump.yamlsafe import YamlRefused, read_yaml, short
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 TAGS = ("DOC", "REC", "EST")
@@ -123,9 +122,9 @@ def _unwrap_number(value: Any, unit: str, path: str) -> Any:
     if "value" not in value:
         raise ConfigError(path, "a number written as a mapping needs a 'value'")
     if "unit" in value and str(value["unit"]) != unit:
-        raise ConfigError(path, f"unit {value['unit']!r} differs from the declared unit {unit!r}")
+        raise ConfigError(path, f"unit {_short(value['unit'])} differs from the declared unit {unit!r}")
     if "tag" in value and value["tag"] not in TAGS:
-        raise ConfigError(path, f"tag {value['tag']!r} is not one of {', '.join(TAGS)}")
+        raise ConfigError(path, f"tag {_short(value['tag'])} is not one of {', '.join(TAGS)}")
     return value["value"]
 
 
@@ -144,14 +143,14 @@ class Number(Spec):
     def validate(self, value: Any, path: str) -> float | int:
         value = _unwrap_number(value, self.unit, path)
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise ConfigError(path, f"{value!r} is not a number; expected {self.describe()}")
+            raise ConfigError(path, f"{_short(value)} is not a number; expected {self.describe()}")
         if self.integer and not float(value).is_integer():
-            raise ConfigError(path, f"{value!r} is not a whole number; expected {self.describe()}")
+            raise ConfigError(path, f"{_short(value)} is not a whole number; expected {self.describe()}")
         if not math.isfinite(value):
-            raise ConfigError(path, f"{value!r} is not finite; expected {self.describe()}")
+            raise ConfigError(path, f"{_short(value)} is not finite; expected {self.describe()}")
         below = value <= self.lo if self.lo_open else value < self.lo
         if below or value > self.hi:
-            raise ConfigError(path, f"{value!r} is out of range; allowed {self.describe()}")
+            raise ConfigError(path, f"{_short(value)} is out of range; allowed {self.describe()}")
         return int(value) if self.integer else float(value)
 
     def describe(self) -> str:
@@ -181,7 +180,7 @@ class Vector(Spec):
     def validate(self, value: Any, path: str) -> tuple[float, ...]:
         value = _unwrap_number(value, self.unit, path)
         if not isinstance(value, list | tuple) or len(value) != self.length:
-            raise ConfigError(path, f"{value!r} is not a list of {self.length} numbers; expected {self.describe()}")
+            raise ConfigError(path, f"{_short(value)} is not a list of {self.length} numbers; expected {self.describe()}")
         item = Number(self.unit, self.lo, self.hi)
         return tuple(item.validate(v, _join(path, i)) for i, v in enumerate(value))
 
@@ -199,7 +198,7 @@ class Choice(Spec):
 
     def validate(self, value: Any, path: str) -> str:
         if not isinstance(value, str) or value not in self.choices:
-            raise ConfigError(path, f"{value!r} is not allowed; expected {self.describe()}")
+            raise ConfigError(path, f"{_short(value)} is not allowed; expected {self.describe()}")
         return value
 
     def describe(self) -> str:
@@ -215,7 +214,7 @@ class Flag(Spec):
 
     def validate(self, value: Any, path: str) -> bool:
         if not isinstance(value, bool):
-            raise ConfigError(path, f"{value!r} is not a boolean; expected true or false")
+            raise ConfigError(path, f"{_short(value)} is not a boolean; expected true or false")
         return value
 
     def describe(self) -> str:
@@ -232,7 +231,7 @@ class Text(Spec):
 
     def validate(self, value: Any, path: str) -> str:
         if not isinstance(value, str) or not value or len(value) > self.max_len:
-            raise ConfigError(path, f"{value!r} is not a non-empty string of at most {self.max_len} characters")
+            raise ConfigError(path, f"{_short(value)} is not a non-empty string of at most {self.max_len} characters")
         return value
 
     def describe(self) -> str:
@@ -286,10 +285,10 @@ class Section(Spec):
             raise ConfigError(path, f"{_short(value)} is not a mapping; expected a section ({self.doc})")
         for key in value:
             if not isinstance(key, str):
-                raise ConfigError(path, f"key {key!r} is not a string")
+                raise ConfigError(path, f"key {_short(key)} is not a string")
             if key not in self.fields:
                 allowed = ", ".join(sorted(self.fields)) or "none"
-                raise ConfigError(_join(path, key), f"unknown key; allowed keys here: {allowed}")
+                raise ConfigError(_join(path, short(key)), f"unknown key; allowed keys here: {allowed}")
         merged: dict[str, Any] = {}
         if self.data_file is not None:
             merged.update(load_data_file(self.data_file, self.fields))
@@ -313,23 +312,20 @@ class Section(Spec):
 
 
 def _short(value: Any) -> str:
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+    """The value's repr, cut short: an error never echoes unbounded input."""
+    return short(repr(value))
 
 
 def load_yaml(path: Path, what: str = "file") -> Any:
-    """Read YAML with a clear error for a missing or malformed file."""
+    """Read a YAML file by the rules of :mod:`skijump.yamlsafe` (size limit, no aliases, no
+    duplicate keys, UTF-8, bounded nesting, YAML 1.2 numbers); any refusal is one ConfigError line."""
+    name = short(str(path), 120)
     try:
-        text = path.read_text(encoding="utf-8")
+        return read_yaml(path)
     except OSError as exc:
-        raise ConfigError("", f"cannot read {what} {path}: {exc.strerror or exc}") from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise ConfigError("", f"{what} {path} is not valid YAML{where}: {problem}") from None
+        raise ConfigError("", f"cannot read {what} {name}: {exc.strerror or exc}") from None
+    except YamlRefused as exc:
+        raise ConfigError("", f"{what} {name} {exc}") from None
 
 
 def load_data_file(name: str, fields: Mapping[str, Spec]) -> dict[str, Any]:

@@ -26,6 +26,7 @@ from typing import Any
 
 from skijump.errors import ConfigError
 from skijump.params import Choice, Config, Flag, ListOf, Number, Section, Spec, Text, load_yaml
+from skijump.yamlsafe import short
 
 # scenario key -> "module:attribute" of the model section's schema
 MODEL_SECTIONS = {
@@ -56,7 +57,7 @@ class NodeName(Text):
 
     def validate(self, value: Any, path: str) -> str:
         if not isinstance(value, str) or not _ROS_NAME.match(value):
-            raise ConfigError(path, f"{value!r} is not a valid node name (a letter, then letters, digits, '_'; at most 63)")
+            raise ConfigError(path, f"{short(repr(value))} is not a valid node name (a letter, then letters, digits, '_'; at most 63)")
         return value
 
 
