@@ -34,6 +34,7 @@ from yaml.scanner import Scanner
 
 MAX_BYTES = 128 * 1024  # scenarios are ~4 kB; the worst 128 KiB document loads in ~0.35 s
 MAX_DEPTH = 16  # the scenario schema needs 6 levels (aircraft.gear.main.field.{value}: list)
+MAX_DIGITS = 40  # an integer longer than this is no parameter (Python refuses > 4300 digits anyway)
 ECHO = 60  # at most this many characters of input quoted in an error
 _TAGS = frozenset(f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "seq", "map"))
 
@@ -93,6 +94,8 @@ def _int(loader: _Loader, node: Any) -> int:
     sign = -1 if text[0] == "-" else 1
     digits = text.lstrip("+-")
     base = 8 if digits.startswith("0o") else 16 if digits.startswith("0x") else 10
+    if len(digits) > MAX_DIGITS:
+        raise YamlRefused(f"has an integer of {len(digits)} digits at {_where(node.start_mark)} (at most {MAX_DIGITS})")
     return sign * int(digits[2:] if base != 10 else digits, base)
 
 
@@ -148,12 +151,14 @@ _Loader.add_constructor("tag:yaml.org,2002:float", _float)
 def read_text(path: Path, limit: int = MAX_BYTES) -> str:
     """The UTF-8 text of a regular file of at most ``limit`` bytes (OSError or YamlRefused)."""
     fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))  # a FIFO must not block
-    with os.fdopen(fd, "rb") as f:
+    try:
         mode = os.fstat(fd).st_mode
         if not stat.S_ISREG(mode):
             kind = "a directory" if stat.S_ISDIR(mode) else "a FIFO" if stat.S_ISFIFO(mode) else "a device or socket"
             raise YamlRefused(f"is {kind}, not a regular file")
-        data = f.read(limit + 1)
+        data = os.read(fd, limit + 1)
+    finally:
+        os.close(fd)
     if len(data) > limit:
         raise YamlRefused(f"is larger than {limit // 1024} KiB (the limit for this file)")
     try:

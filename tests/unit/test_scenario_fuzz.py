@@ -1,19 +1,26 @@
 """Property-based fuzzing of the scenario loader: every document is either valid or refused with a
 ConfigError naming the field; nothing else (no traceback) ever escapes.
 
-Three generators, 1,200 documents in all, derandomized (the same documents on every run, so CI is
+Four generators, 2,700 documents in all, derandomized (the same documents on every run, so CI is
 deterministic) and without deadline (the loader's time depends on the machine):
 - one-point mutations of the paper scenario (a value replaced by junk or by an out-of-range
   number, a key removed, an unknown key added): the error must name the mutated field or a field
   inside or around it;
 - arbitrary nested documents;
-- arbitrary YAML text read from a file.
+- arbitrary YAML text read from a file;
+- the paper scenario's text with hostile fragments and bytes inserted (aliases, tags, duplicate
+  keys, deep nesting, control characters, invalid UTF-8).
+Hostile files (alias bombs, other encodings, 1,000-deep nesting, 50 MB, FIFOs, devices) are each
+refused with one line that quotes at most 60 characters of the input.
 """
 
 from __future__ import annotations
 
 import math
+import os
 import re
+import subprocess
+import sys
 import tempfile
 from functools import cache
 from pathlib import Path
@@ -57,7 +64,7 @@ def check(doc: Any) -> ConfigError | None:
     try:
         validate_scenario(doc)
     except ConfigError as exc:
-        assert str(exc) and "\n" not in exc.message and "Traceback" not in str(exc), str(exc)
+        assert str(exc) and "\n" not in str(exc) and len(str(exc)) < LINE_LIMIT, str(exc)
         return exc
     return None
 
@@ -230,3 +237,127 @@ def test_an_unknown_sea_state_name_is_refused() -> None:
     doc["carrier"]["sea_state"] = "four"
     err = check(doc)
     assert err is not None and err.path == "carrier.sea_state" and "not a number" in err.message, err
+
+
+# -- hostile files --------------------------------------------------------------------------------------
+BASE_TEXT = (ROOT / "scenarios" / "paper_sea_state_4.yaml").read_text(encoding="utf-8")
+LINE_LIMIT = 500 - len("skijump: error: ")  # the CLI prints "skijump: error: <message>" on one line
+BOMB = 'a: &a ["lol","lol","lol","lol","lol","lol","lol","lol","lol"]\n' + "".join(
+    f"{c}: &{c} [{', '.join([f'*{p}'] * 9)}]\n" for p, c in zip("abcdefgh", "bcdefghi")
+)  # "billion laughs": 9**9 strings once expanded
+
+
+def refusal(path: Path) -> str:
+    """The one-line refusal of a file (it must be refused, as a ConfigError)."""
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    text = str(info.value)
+    assert "\n" not in text and len(text) < LINE_LIMIT, text
+    return text
+
+
+HOSTILE = {
+    "alias bomb": (BOMB.encode(), "has an anchor or alias at line 1, column 4"),
+    "one alias": (BASE_TEXT.replace("seed: 1", "seed: &s 1\ndescription: *s").encode(), "has an anchor or alias"),
+    "duplicate top-level key": ((BASE_TEXT + "\nseed: 2\n").encode(), "repeats the key 'seed' at line"),
+    "duplicate nested key": (BASE_TEXT.replace("sim:\n", "sim:\n  dt_s: 0.02\n", 1).encode(), "repeats the key 'dt_s'"),
+    "latin-1": (BASE_TEXT.replace("-", "\u00e9", 1).encode("latin-1", "replace"), "is not UTF-8 text (byte 0xe9 at offset"),
+    "UTF-16": (BASE_TEXT.encode("utf-16"), "is not UTF-8 text (byte 0xff at offset 0)"),
+    "UTF-8 with BOM": (b"\xef\xbb\xbf" + BASE_TEXT.encode(), "byte-order mark"),
+    "binary": (bytes(range(256)) * 4, "is not UTF-8 text"),
+    "NUL character": (b"name: a\x00b\n", "has the character #x0000"),
+    "1000-deep flow nesting": (b"[" * 1000 + b"]" * 1000, "is nested deeper than 16 levels"),
+    "100-deep block nesting": ("".join("  " * i + f"k{i}:\n" for i in range(100)).encode(), "is nested deeper than 16 levels"),
+    "python tag": (b'name: !!python/object/apply:os.system ["true"]\n', "has the tag tag:yaml.org,2002:python/object/apply"),
+    "set tag": (b"nodes: !!set {a, b}\n", "has the tag tag:yaml.org,2002:set"),
+    "over the size limit": (b"nodes:\n" + b"  - 1\n" * 30_000, "is larger than 128 KiB"),
+    "100 kB name": (("name: " + "x" * 100_000 + "\n").encode(), "is not a valid node name"),
+    "100 kB key": (("x" * 100_000 + ": 1\n").encode(), "is not valid YAML at line 1"),
+    "100 kB number": (BASE_TEXT.replace("seed: 1", "seed: " + "9" * 100_000).encode(), "has an integer of 100000 digits at line"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(HOSTILE))
+def test_a_hostile_file_is_refused_in_one_bounded_line(name: str, tmp_path: Path) -> None:
+    data, expected = HOSTILE[name]
+    path = tmp_path / "s.yaml"
+    path.write_bytes(data)
+    text = refusal(path)
+    assert expected in text, text
+    assert len(text) < 300, text  # never an echo of the input: at most 60 characters of it
+
+
+def test_a_50_mb_file_is_refused_by_its_size_without_being_read(tmp_path: Path) -> None:
+    path = tmp_path / "huge.yaml"
+    with path.open("wb") as f:  # sparse: 50 MB long, nothing written (reading it all would take seconds)
+        f.truncate(50 * 1024 * 1024)
+    assert "is larger than 128 KiB" in refusal(path)
+
+
+def test_fifos_devices_and_directories_are_refused_without_blocking(tmp_path: Path) -> None:
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)  # nobody writes it: opening it for reading would block forever
+    assert "is a FIFO, not a regular file" in refusal(fifo)
+    assert "is a device or socket, not a regular file" in refusal(Path("/dev/zero"))
+    assert "is a directory, not a regular file" in refusal(tmp_path)
+
+
+def test_scalars_follow_the_yaml_1_2_core_schema(tmp_path: Path) -> None:
+    path = tmp_path / "s.yaml"
+    text = BASE_TEXT.replace("seed: 1", "seed: 0x10")
+    text = re.sub(r"dt_s: [0-9.]+", "dt_s: 1e-3", text, count=1)
+    path.write_text(text, encoding="utf-8")
+    cfg = load_scenario(path)
+    assert cfg.sim.dt_s == 0.001 and cfg.seed == 16
+    path.write_text(text.replace("mode: asap", "mode: asap\n  start_paused: yes"), encoding="utf-8")
+    assert "clock.start_paused: 'yes' is not a boolean" in refusal(path)  # YAML 1.1's yes is a string in 1.2
+    path.write_text(text.replace("seed: 0x10", "seed: 010"), encoding="utf-8")
+    assert load_scenario(path).seed == 10  # not octal 8 (YAML 1.1)
+
+
+def _depth(spec: Any) -> int:
+    """Nesting levels a document of this spec needs (a number may be a {value: [...]} mapping)."""
+    if isinstance(spec, Section):
+        return 1 + max((_depth(s) for s in spec.fields.values()), default=0)
+    if hasattr(spec, "item"):
+        return 1 + _depth(spec.item)
+    return 2 if hasattr(spec, "length") else 1  # a vector: a list, in a {value, unit} mapping at most
+
+
+def test_the_depth_limit_leaves_room_for_the_deepest_valid_scenario() -> None:
+    from skijump.yamlsafe import MAX_DEPTH
+
+    assert _depth(scenario_spec()) + 1 <= MAX_DEPTH  # +1: the {value, unit} wrapper of a number
+
+
+HOSTILE_FRAGMENTS = ("&a x", "*a", "!!python/name:os.system", "seed: 2", "[[[[[[[[[[[[[[[[[[", "{{{{{{{{{{{{{{{{{{",
+                     "\x00", "\ufeff", "\x85", ": : :", "? [a]: 1", "\t", "%YAML 1.1", "---", "...", "'unclosed", '"\\x')  # fmt: skip
+
+
+@settings(FUZZ, max_examples=1500)
+@given(st.integers(0, len(BASE_TEXT)), st.lists(st.sampled_from(HOSTILE_FRAGMENTS) | st.text(max_size=8), min_size=1, max_size=4),
+       st.binary(max_size=16), st.booleans())  # fmt: skip
+def test_the_paper_scenario_with_hostile_insertions_is_valid_or_refused_in_one_line(
+    at: int, fragments: list[str], raw: bytes, use_raw: bool
+) -> None:
+    data = (BASE_TEXT[:at] + "".join(fragments) + BASE_TEXT[at:]).encode("utf-8")
+    if use_raw:
+        data = data[: at] + raw + data[at:]
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "s.yaml"
+        path.write_bytes(data)
+        try:
+            load_scenario(path)
+        except ConfigError as exc:
+            assert "\n" not in str(exc) and len(str(exc)) < LINE_LIMIT, str(exc)
+
+
+@pytest.mark.parametrize("name", ["alias bomb", "UTF-16", "1000-deep flow nesting", "duplicate top-level key"])
+def test_check_exits_2_with_one_line_for_a_hostile_file(name: str, tmp_path: Path) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_bytes(HOSTILE[name][0])
+    res = subprocess.run([sys.executable, "-m", "skijump.cli", "check", str(path)], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and res.stdout == "", res
+    lines = res.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("skijump: error: scenario ") and len(lines[0]) < 500, res.stderr
+    assert HOSTILE[name][1] in lines[0]
