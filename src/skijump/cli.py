@@ -9,7 +9,7 @@
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
     ./skijump env-plot SCENARIO [--out DIR]
-    ./skijump bag info|recover BAG
+    ./skijump bag info BAG | recover BAG [--out DEST]
     ./skijump clock pause|resume|step N|status [--domain-id N]
 
 Every subcommand answers ``--help``. Errors are printed as one line naming what was wrong (exit
@@ -23,7 +23,7 @@ import sys
 import time
 from pathlib import Path
 
-from skijump.errors import ConfigError, SkijumpError
+from skijump.errors import BagError, ConfigError, SkijumpError
 from skijump.tools.cliargs import default_domain, domain_id
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -72,16 +72,27 @@ def _fmt(v: object) -> str:
 
 
 def cmd_bag(args: argparse.Namespace) -> int:
-    from skijump.tools.bag import open_bag, recover_bag
+    from skijump.tools.bag import check_chunks, open_bag, recover_bag
 
     if args.action == "recover":
-        n = recover_bag(args.bag, "bag recovered after the recorder died")
-        print(f"{args.bag}: recovered {n} message(s); marked incomplete")
+        dest, n = recover_bag(args.bag, "bag recovered after the recorder died", args.out)
+        print(f"{args.bag}: recovered {n} message(s) into {dest}, marked incomplete; {args.bag} is unchanged")
         return 0
-    bag = open_bag(args.bag)
-    print(f"{bag.path}: {'complete' if bag.complete else 'INCOMPLETE'} ({bag.end_reason or 'no end reason'})")
+    bag = open_bag(args.bag, damaged_ok=True)
+    state = "complete" if bag.complete and not bag.damaged else "INCOMPLETE" if not bag.damaged else "DAMAGED"
+    print(f"{bag.path}: {state} ({bag.end_reason or 'no end reason'})")
+    for key, value in sorted(bag.extra.items()):
+        if key not in ("skijump.complete", "skijump.end_reason"):
+            print(f"  {key}: {value}")
     for topic, count in bag.counts.items():
         print(f"  {topic:24s} {bag.topics[topic]:40s} {count}")
+    checks = [check_chunks(f) for f in sorted(bag.path.glob("*.mcap"))]
+    chunks, verified, unchecked = (sum(getattr(c, k) for c in checks) for k in ("chunks", "verified", "unchecked"))
+    print(f"  chunks: {chunks}, CRC verified: {verified}, without CRC: {unchecked}, problems: {len(bag.damaged)}")
+    for problem in bag.damaged:
+        print(f"  DAMAGED {problem}")
+    if bag.damaged:
+        raise BagError(f"bag {bag.path} is damaged: {len(bag.damaged)} problem(s), listed above")
     return 0
 
 
@@ -161,9 +172,10 @@ def build_parser() -> argparse.ArgumentParser:
     modes.add_modes_arguments(md)
     md.set_defaults(func=modes.cmd_modes)
 
-    bag = sub.add_parser("bag", help="inspect a bag (info), or recover one its recorder left open (recover)")
+    bag = sub.add_parser("bag", help="inspect and verify a bag (info), or recover one its recorder left open into a new bag (recover)")
     bag.add_argument("action", choices=["info", "recover"])
     bag.add_argument("bag", type=Path, help="bag folder")
+    bag.add_argument("--out", type=Path, help="recover: folder of the new bag (default BAG-recovered beside it)")
     bag.set_defaults(func=cmd_bag)
 
     env = sub.add_parser("env-plot", help="draw a scenario's deck profile, a sample of deck motion and airwake (PNG)")
@@ -206,6 +218,10 @@ def main(argv: list[str] | None = None) -> int:
     except SkijumpError as exc:
         print(f"skijump: error: {exc}", file=sys.stderr)
         return int(getattr(exc, "code", 1))
+    except OSError as exc:  # a full disk or another I/O fault while writing outputs
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"skijump: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("skijump: interrupted", file=sys.stderr)
         return 130

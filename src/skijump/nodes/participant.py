@@ -45,6 +45,7 @@ class LockstepNode(Node):
         self.participant = name
         self.done = False
         self.exit_code = 0
+        self.failure: str | None = None  # why the run failed, as this node learned it (see fail)
         self.end_requested = False  # set in on_step to make the next tick the final one
         self.compute_s = 0.0  # wall time spent in on_step (the model's share of the run)
         self.gate = StepGate()
@@ -109,7 +110,18 @@ class LockstepNode(Node):
         self._last_heard = time.monotonic()
         self.get_logger().info("registered with the lockstep clock")
 
+    def fail(self, message: str) -> None:
+        """End this node's part in a failed run: exit code 1, and ``message`` is the reason every
+        later :meth:`close` gives (so a bag is never closed as "done" after a failure)."""
+        self.get_logger().error(message)
+        if self.failure is None:
+            self.failure = message
+        self.exit_code = 1
+        self.done = True
+
     def close(self, reason: str) -> None:
+        if self.failure is not None:
+            reason = f"failed: {self.failure}"
         self.on_close(reason)
         steps = self.gate.last_step + 1
         self.get_logger().info(f"compute {self.compute_s:.3f} s in {steps} steps ({reason})")
@@ -127,6 +139,8 @@ class LockstepNode(Node):
             t0 = time.perf_counter()
             self.on_step(step, time_ns, inputs, final)
             self.compute_s += time.perf_counter() - t0
+            if self.failure is not None:
+                return  # the step failed (fail was called): it is not acknowledged
             self._ack.publish(StepAck(participant=self.participant, step=step, end_run=self.end_requested))
             if final:
                 # the process exits next: make sure the clock has the last acknowledgement first
@@ -136,12 +150,8 @@ class LockstepNode(Node):
     def _on_status(self, msg: ClockStatus) -> None:
         self._last_heard = time.monotonic()
         if msg.state == ClockStatus.STATE_FAILED:
-            self.get_logger().error(f"the clock reports a failed run: {msg.message}")
-            self.exit_code = 1
-            self.done = True
+            self.fail(f"the clock reports a failed run: {msg.message}")
 
     def _check(self) -> None:
         if self._registered and time.monotonic() - self._last_heard > self._silence_limit:
-            self.get_logger().error(f"no word from the lockstep clock for {self._silence_limit:g} s; giving up")
-            self.exit_code = 1
-            self.done = True
+            self.fail(f"no word from the lockstep clock for {self._silence_limit:g} s; giving up")

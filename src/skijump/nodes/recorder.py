@@ -98,6 +98,12 @@ class RecorderNode(LockstepNode):
         return state is not None and len(self.events.get(step, ())) >= state.event_count and step in self.ticks
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
+        try:
+            self._record(step, time_ns, inputs, final)
+        except OSError as exc:  # a full disk or an I/O error: the run cannot be recorded
+            self.fail(f"cannot write the bag {self.bag.path}: {exc.strerror or exc} (at step {step})")
+
+    def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         write = self.bag.write_message
         tick = self.ticks.pop(step)
         # /clock of step k is the tick's time, as the clock published it (rebuilt from the tick, so
@@ -116,7 +122,7 @@ class RecorderNode(LockstepNode):
             self.bag.flush()
 
     def on_close(self, reason: str) -> None:
-        self.bag.close(reason == "done", reason)
+        self.bag.close(reason == "done", reason, self.failure)
 
 
 def _factory(args: argparse.Namespace, scenario: Config) -> RecorderNode:

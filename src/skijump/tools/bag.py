@@ -21,15 +21,17 @@ last few steps it wrote.
 
 from __future__ import annotations
 
+import shutil
+import struct
+import zlib
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from skijump.errors import BagError
+from skijump.yamlsafe import YamlRefused, read_yaml, short
 
 ROOT = Path(__file__).resolve().parents[3]
 MSG_DIR = ROOT / "msgs" / "skijump_interfaces" / "msg"
@@ -78,6 +80,7 @@ class BagWriter:
         plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
         self._writer = Writer(path, version=9, storage_plugin=plugin)
         self._writer.open()
+        _checksum_chunks(self._writer.storage)
         self._writer.set_custom_data("skijump.scenario", scenario_yaml)
         self._writer.set_custom_data("skijump.complete", "false")
         (path / "scenario.yaml").write_text(scenario_yaml, encoding="utf-8")
@@ -114,19 +117,120 @@ class BagWriter:
             storage.close_chunk()
         storage.bio.flush()
 
-    def close(self, complete: bool, reason: str) -> None:
+    def close(self, complete: bool, reason: str, failure: str | None = None) -> None:
+        """Write the summary and metadata: ``skijump.complete``, ``skijump.end_reason`` and, for a
+        failed run, ``skijump.failure`` (which node, why). BagError if the file system refuses
+        (everything flushed before stays recoverable: :func:`recover_bag`)."""
         if self._closed:
             return
         self._closed = True
-        self._writer.set_custom_data("skijump.complete", "true" if complete else "false")
+        self._writer.set_custom_data("skijump.complete", "true" if complete and failure is None else "false")
         self._writer.set_custom_data("skijump.end_reason", reason)
-        self._writer.close()
+        if failure is not None:
+            self._writer.set_custom_data("skijump.failure", failure)
+        try:
+            self._writer.close()
+        except OSError as exc:
+            _drop_buffer(getattr(self._writer.storage, "bio", None))
+            raise BagError(f"cannot close the bag {self.path}: {exc.strerror or exc}; what was flushed before "
+                           f"can be recovered: ./skijump bag recover {self.path}") from None  # fmt: skip
 
     def __enter__(self) -> BagWriter:
         return self
 
     def __exit__(self, exc_type: object, exc: object, tb: object) -> None:
         self.close(exc_type is None, "done" if exc_type is None else f"error: {exc}")
+
+
+def _drop_buffer(bio: Any) -> None:
+    """Close a file whose buffered bytes cannot be written (the error is the caller's to report),
+    so that the interpreter does not try again at exit and print a second error."""
+    if bio is not None:
+        try:
+            bio.close()
+        except OSError:
+            pass
+
+
+def _checksum_chunks(storage: Any) -> None:
+    """Make an MCAP storage write each chunk's CRC-32 (rosbags writes 0, "no CRC"), so that a
+    damaged chunk is found by :func:`check_chunks` and refused by every reader."""
+    original = getattr(storage, "close_chunk", None)
+    if original is None:  # sqlite3
+        return
+
+    def close_chunk() -> None:
+        crc = zlib.crc32(storage.chunk.bio.getvalue())
+        start = storage.bio.tell()
+        original()
+        end = storage.bio.tell()
+        storage.bio.seek(start + _CRC_AT)
+        storage.bio.write(struct.pack("<I", crc))
+        storage.bio.seek(end)
+
+    storage.close_chunk = close_chunk
+
+
+# MCAP (https://mcap.dev/spec): magic, then records (opcode u8, length u64, body); a chunk's body is
+# start u64, end u64, uncompressed size u64, CRC-32 u32, compression (u32 + text), records (u64 + bytes)
+_MAGIC = b"\x89MCAP0\r\n"
+_CHUNK, _FOOTER = 0x06, 0x02
+_CRC_AT = 1 + 8 + 24  # offset of the CRC from the start of a chunk record
+
+
+@dataclass
+class ChunkCheck:
+    """Outcome of :func:`check_chunks`: chunks read, chunks without a CRC, what is damaged."""
+
+    chunks: int = 0
+    unchecked: int = 0
+    verified: int = 0
+    damaged: list[str] = field(default_factory=list)
+
+
+def check_chunks(path: Path) -> ChunkCheck:
+    """Walk an MCAP file record by record and verify every chunk's CRC-32 (chunks written with
+    CRC 0 cannot be verified and are counted as unchecked). Damage is named by chunk number, file
+    offset and log-time span; a broken record structure ends the walk, naming its offset."""
+    from rosbags.rosbag2.storage_mcap import DECOMPRESSORS
+
+    out = ChunkCheck()
+    data = path.read_bytes()
+    if data[:8] != _MAGIC:
+        out.damaged.append(f"{path.name}: no MCAP magic at the start")
+        return out
+    pos = 8
+    while pos < len(data):
+        if pos + 9 > len(data):
+            out.damaged.append(f"{path.name}: cut off at offset {pos} (no footer)")
+            break
+        op, length = data[pos], int.from_bytes(data[pos + 1 : pos + 9], "little")
+        body = pos + 9
+        if not 0x01 <= op <= 0x10 or body + length > len(data):
+            out.damaged.append(f"{path.name}: record structure broken at offset {pos} (opcode 0x{op:02x}, length {length}); "
+                               "the rest of the file is unreadable")  # fmt: skip
+            break
+        if op == _CHUNK:
+            out.chunks += 1
+            where = f"chunk {out.chunks} at offset {pos}"
+            try:
+                t0, t1, size, crc, clen = struct.unpack_from("<QQQII", data, body)
+                comp = data[body + 32 : body + 32 + clen].decode()
+                rlen = int.from_bytes(data[body + 32 + clen : body + 40 + clen], "little")
+                raw = DECOMPRESSORS[comp](data[body + 40 + clen : body + 40 + clen + rlen], size)
+                where += f" (log time {t0 / 1e9:.3f}-{t1 / 1e9:.3f} s)"
+                if crc == 0:
+                    out.unchecked += 1
+                elif zlib.crc32(raw) != crc or len(raw) != size:
+                    out.damaged.append(f"{where}: CRC mismatch")
+                else:
+                    out.verified += 1
+            except Exception as exc:  # a garbled header: any decoding error
+                out.damaged.append(f"{where}: unreadable header ({short(str(exc), 80)})")
+        elif op == _FOOTER:
+            break
+        pos = body + length
+    return out
 
 
 @dataclass(frozen=True)
@@ -147,6 +251,8 @@ class Bag:
     end_reason: str
     topics: dict[str, str]  # topic -> msgtype
     counts: dict[str, int]
+    damaged: list[str] = field(default_factory=list)  # chunks failing their CRC (open_bag(damaged_ok=True))
+    extra: dict[str, str] = field(default_factory=dict)  # other skijump.* metadata (failure, counts)
 
     def messages(self, topics: Sequence[str] | None = None) -> Iterator[BagMessage]:
         from rosbags.rosbag2 import Reader
@@ -159,20 +265,43 @@ class Bag:
         except BagError:
             raise
         except Exception as exc:  # rosbags and the storage libraries raise many types
-            raise BagError(f"bag {self.path} is corrupt or truncated: {exc}") from None
+            raise BagError(f"bag {self.path} is corrupt or truncated: {short(str(exc), 200)}") from None
 
     def decode(self, msg: BagMessage) -> Any:
         """The message as a rosbags object (attribute access like the ROS message)."""
         try:
             return typestore().deserialize_cdr(msg.data, msg.msgtype)
         except Exception as exc:
-            raise BagError(f"bag {self.path}: message on {msg.topic} at {msg.time_ns} ns does not decode: {exc}") from None
+            raise BagError(f"bag {self.path}: message on {msg.topic} at {msg.time_ns} ns does not decode: {short(str(exc), 120)}") from None
 
 
-def open_bag(path: Path) -> Bag:
-    """Open a bag folder for reading, with a clear error when it is missing or damaged."""
+def _type_problem(topic: str, msgtype: str, msgdef: str) -> str | None:
+    """Why a connection's type cannot be read as this project reads it (None if it can)."""
+    from rosbags.typesys import get_types_from_msg
+
+    store = typestore()
+    want = RECORDED_TOPICS.get(topic)
+    if want is not None and msgtype != want:
+        return f"topic {topic} has type {short(msgtype)}; a skijump bag has {want} there"
+    if msgtype not in store.fielddefs:
+        return f"topic {short(topic)} has type {short(msgtype)}, unknown to this tool (ROS 2 Jazzy and skijump_interfaces types)"
+    if msgtype.startswith("skijump_interfaces/") and msgdef:
+        try:
+            theirs = get_types_from_msg(msgdef, msgtype).get(msgtype)
+        except Exception:
+            theirs = None
+        if theirs != store.fielddefs[msgtype]:
+            return f"topic {topic}: the bag's definition of {msgtype} differs from this version's (msgs/)"
+    return None
+
+
+def open_bag(path: Path, damaged_ok: bool = False) -> Bag:
+    """Open a bag folder for reading, with a clear one-line BagError when it is missing, never
+    closed, not ours, of unknown or mismatched message types, or damaged (a chunk failing its CRC;
+    with ``damaged_ok`` the damage is only listed in ``Bag.damaged``)."""
     from rosbags.rosbag2 import Reader
 
+    path = Path(path)
     if not path.exists():
         raise BagError(f"no bag at {path}")
     if path.is_file():
@@ -181,89 +310,110 @@ def open_bag(path: Path) -> Bag:
         if any(path.glob("*.mcap")) or any(path.glob("*.db3")):
             raise BagError(
                 f"bag {path} was never closed (no metadata.yaml: its recorder was killed?); "
-                f"recover what it holds with: python -m skijump.tools.bag recover {path}"
+                f"recover what it holds with: ./skijump bag recover {path}"
             )
         raise BagError(f"{path} is not a rosbag2 bag (no metadata.yaml)")
     try:
+        meta = read_yaml(path / "metadata.yaml")
+        info = meta["rosbag2_bagfile_information"]
+        custom = dict(info.get("custom_data") or {})
+        files = [path / str(f) for f in info.get("relative_file_paths") or ()]
+    except (OSError, YamlRefused, TypeError, KeyError, ValueError) as exc:
+        raise BagError(f"bag {path}: metadata.yaml is unreadable: {short(str(exc), 200)}") from None
+    damaged = [p for f in files if f.suffix == ".mcap" and f.is_file() for p in check_chunks(f).damaged]
+    said = f"{path} is not a readable rosbag2 bag: it is damaged: {'; '.join(damaged[:3])}{' ...' if len(damaged) > 3 else ''}"
+    if damaged and not damaged_ok:
+        raise BagError(said)
+    try:
         with Reader(path) as reader:
-            topics = {c.topic: c.msgtype for c in reader.connections}
-            counts = {c.topic: c.msgcount for c in reader.connections}
-        meta = yaml.safe_load((path / "metadata.yaml").read_text(encoding="utf-8"))
-        custom = dict(meta["rosbag2_bagfile_information"].get("custom_data") or {})
+            conns = list(reader.connections)
     except Exception as exc:  # rosbags and the storage libraries raise many types
-        raise BagError(f"{path} is not a readable rosbag2 bag: {exc}") from None
+        raise BagError((said + "; and" if damaged else f"{path} is not a readable rosbag2 bag:") + f" {short(str(exc), 200)}") from None
+    for c in conns:
+        problem = _type_problem(c.topic, c.msgtype, getattr(c.msgdef, "data", "") or "")
+        if problem:
+            raise BagError(f"bag {path}: {problem}")
     scenario = custom.get("skijump.scenario")
     if scenario is None:
         side = path / "scenario.yaml"
         scenario = side.read_text(encoding="utf-8") if side.exists() else ""
-    return Bag(path, scenario, custom.get("skijump.complete") == "true", custom.get("skijump.end_reason", ""), topics, counts)
+    topics = {c.topic: c.msgtype for c in conns}
+    counts = {c.topic: c.msgcount for c in conns}
+    bag = Bag(path, scenario, custom.get("skijump.complete") == "true", custom.get("skijump.end_reason", ""), topics, counts)
+    bag.damaged = damaged
+    bag.extra = {k: v for k, v in custom.items() if k.startswith("skijump.") and k not in ("skijump.scenario",)}
+    return bag
 
 
-def recover_bag(path: Path, reason: str) -> int:
-    """Rewrite an MCAP bag its writer never closed (no ``metadata.yaml``) from every complete record
-    of its file, as a regular bag marked incomplete (``skijump.complete`` "false", ``end_reason``
-    ``reason``); returns the number of messages recovered. Raises BagError if there is nothing to
-    recover from (not an MCAP bag, no readable header, or the bag is closed already)."""
-    import shutil
-
-    from mcap.records import Channel, Message
+def _read_unclosed(mcap: Path) -> tuple[dict[int, str], list[tuple[str, int, bytes]]]:
+    """Channels (id -> topic) and messages of skijump topics of an MCAP file whose writer never
+    wrote its summary, up to the first unreadable record."""
+    from mcap.records import Channel, Message, Schema
     from mcap.stream_reader import StreamReader
 
-    path = Path(path)
-    if (path / "metadata.yaml").exists():
-        raise BagError(f"bag {path} was closed normally; nothing to recover")
-    files = sorted(path.glob("*.mcap"))
-    if len(files) != 1:
-        raise BagError(f"{path} holds {len(files)} MCAP files; can recover exactly one (sqlite3 bags are not recovered)")
-    side = path / "scenario.yaml"
-    scenario = side.read_text(encoding="utf-8") if side.exists() else ""
+    schemas: dict[int, str] = {}
     topics: dict[int, str] = {}
     messages: list[tuple[str, int, bytes]] = []
     try:
-        with files[0].open("rb") as f:
+        with mcap.open("rb") as f:
             for rec in StreamReader(f, skip_magic=False).records:
-                if isinstance(rec, Channel):
-                    topics[rec.id] = rec.topic
-                elif isinstance(rec, Message) and topics.get(rec.channel_id) in RECORDED_TOPICS:
+                if isinstance(rec, Schema):
+                    schemas[rec.id] = rec.name
+                elif isinstance(rec, Channel):
+                    want = RECORDED_TOPICS.get(rec.topic)
+                    if want is not None and schemas.get(rec.schema_id) == want:
+                        topics[rec.id] = rec.topic
+                elif isinstance(rec, Message) and rec.channel_id in topics:
                     messages.append((topics[rec.channel_id], rec.log_time, bytes(rec.data)))
     except Exception as exc:  # the truncated tail (any parse error ends the usable part)
-        if not topics and not messages:
-            raise BagError(f"{files[0]} holds no readable MCAP records: {exc}") from None
-    # written beside, under the same folder name (metadata.yaml names the storage file after it)
-    work = path.parent / f".{path.name}.recovering"
-    if work.exists():
-        shutil.rmtree(work)
-    with_topics = {t: RECORDED_TOPICS[t] for t in topics.values() if t in RECORDED_TOPICS} or RECORDED_TOPICS
-    writer = BagWriter(work / path.name, scenario, "mcap", with_topics)
+        if not schemas and not topics:
+            raise BagError(f"{mcap} holds no readable MCAP records: {short(str(exc), 120)}") from None
+    return topics, messages
+
+
+def recover_bag(path: Path, reason: str, dest: Path | None = None) -> tuple[Path, int]:
+    """Write a new bag at ``dest`` (default ``<path>-recovered`` beside it) from every complete
+    record of an MCAP bag its writer never closed, marked incomplete (``skijump.complete`` "false",
+    ``end_reason`` ``reason``); the original is never changed. Returns (dest, messages recovered).
+    Raises BagError, writing nothing, if the bag is closed already, is not a skijump bag (no
+    scenario.yaml, no skijump topic) or holds nothing readable, or if ``dest`` exists."""
+    path = Path(path)
+    dest = Path(dest) if dest is not None else path.with_name(path.name + "-recovered")
+    if (path / "metadata.yaml").exists():
+        raise BagError(f"bag {path} was closed normally; nothing to recover")
+    files = sorted(path.glob("*.mcap")) if path.is_dir() else []
+    if len(files) != 1:
+        raise BagError(f"{path} holds {len(files)} MCAP files; can recover exactly one (sqlite3 bags are not recovered)")
+    side = path / "scenario.yaml"
+    if not side.is_file():
+        raise BagError(f"{path} is not a skijump bag (no scenario.yaml beside {files[0].name}); nothing written")
+    if dest.exists():
+        raise BagError(f"{dest} already exists; give another destination")
+    scenario = side.read_text(encoding="utf-8")
+    topics, messages = _read_unclosed(files[0])
+    if not topics:
+        raise BagError(f"{files[0]} is not a skijump bag (none of its channels is a skijump topic); nothing written")
+    work = dest.parent / f".{dest.name}.recovering"  # our own scratch: renamed to dest when complete
+    shutil.rmtree(work, ignore_errors=True)
     try:
+        writer = BagWriter(work / dest.name, scenario, "mcap", {t: RECORDED_TOPICS[t] for t in topics.values()})
         for topic, t, data in messages:
             writer.write(topic, t, data)
-    finally:
         last = f" (last log time {messages[-1][1] / 1e9:.3f} s)" if messages else ""
         writer.close(False, f"{reason}: {len(messages)} message(s) recovered{last}")
-    files[0].unlink()
-    for item in (work / path.name).iterdir():
-        item.replace(path / item.name)
-    shutil.rmtree(work)
-    return len(messages)
+        (work / dest.name).rename(dest)
+    except OSError as exc:
+        raise BagError(f"could not write the recovered bag {dest}: {exc.strerror or exc}; {path} is unchanged") from None
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return dest, len(messages)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m skijump.tools.bag recover BAG``: recover a bag its recorder left open."""
-    import argparse
-    import sys
+    """``python -m skijump.tools.bag recover BAG [--out DEST]``: the same as ``./skijump bag recover``."""
+    from skijump.cli import main as cli_main
 
-    p = argparse.ArgumentParser(prog="python -m skijump.tools.bag", description=main.__doc__)
-    p.add_argument("action", choices=["recover"])
-    p.add_argument("bag", type=Path)
-    args = p.parse_args(argv)
-    try:
-        n = recover_bag(args.bag, "bag recovered after the recorder died")
-    except BagError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 1
-    print(f"{args.bag}: recovered {n} message(s); marked incomplete")
-    return 0
+    return cli_main(["bag", *(argv if argv is not None else __import__("sys").argv[1:])])
 
 
 if __name__ == "__main__":

@@ -217,8 +217,8 @@ class Launcher:
                 signal.signal(s, h)
 
     def _recover_bags(self) -> None:
-        """A recorder that died without closing its bag (SIGKILL) left a truncated file: recover
-        every complete record of it, marked incomplete (the run has failed already)."""
+        """A recorder that died without closing its bag (SIGKILL) left a truncated file: keep it as
+        ``bag-unclosed`` and write every complete record of it as ``bag``, marked incomplete."""
         from skijump.tools.bag import recover_bag
 
         kinds = {n.name: n.kind for n in self.scenario.nodes}
@@ -228,11 +228,17 @@ class Launcher:
             bag = self.out / "bag"
             if not bag.exists() or (bag / "metadata.yaml").exists():
                 continue
+            kept = self.out / "bag-unclosed"
             try:
-                n = recover_bag(bag, f"recorder {p.name} {self._describe_exit(p.returncode or 0)}; bag recovered")
-                self.say(f"recovered {n} message(s) of the bag the recorder {p.name} left open ({bag}), marked incomplete")
-            except BagError as exc:
-                self.say(f"could not recover the bag of recorder {p.name}: {exc}")
+                bag.rename(kept)
+                _, n = recover_bag(kept, f"recorder {p.name} {self._describe_exit(p.returncode or 0)}; bag recovered", bag)
+                self.say(f"recovered {n} message(s) of the bag the recorder {p.name} left open into {bag}, marked "
+                         f"incomplete (the original is kept in {kept})")  # fmt: skip
+            except (BagError, OSError) as exc:
+                if kept.exists() and not bag.exists():
+                    kept.rename(bag)  # left as it was, to be recovered later (./skijump bag recover)
+                text = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+                self.say(f"could not recover the bag of recorder {p.name}: {text}; it is left as it was in {bag}")
 
     def _supervise(self) -> int:
         clock = next((p for p in self.procs if p.name == CLOCK_NAME), None)
