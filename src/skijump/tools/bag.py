@@ -367,7 +367,7 @@ def _read_unclosed(mcap: Path) -> tuple[dict[int, str], list[tuple[str, int, byt
                     messages.append((topics[rec.channel_id], rec.log_time, bytes(rec.data)))
     except Exception as exc:  # the truncated tail (any parse error ends the usable part)
         if not schemas and not topics:
-            raise BagError(f"{mcap} holds no readable MCAP records: {short(str(exc), 120)}") from None
+            raise BagError(f"{mcap} holds no readable MCAP records: {short(str(exc) or type(exc).__name__, 120)}") from None
     return topics, messages
 
 
