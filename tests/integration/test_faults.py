@@ -1,4 +1,4 @@
-"""Faults: a node SIGKILLed mid-run, damaged bags, leftovers of a crashed run.
+"""Faults: a node SIGKILLed or frozen mid-run, damaged bags, leftovers of a crashed run, a full disk.
 
 Each run is the default scenario with its six nodes (paper_sea_state_4, end time 20 s, so that the
 kill always lands mid-run) started by the launcher alone (``python -m skijump.tools.launcher``,
@@ -12,6 +12,7 @@ import re
 import shutil
 import signal
 import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
@@ -239,3 +240,75 @@ def test_a_new_run_after_a_crash_is_not_affected_by_its_leftovers(tmp_path: Path
     bag = open_bag(tmp_path / "again" / "bag")
     assert bag.complete and bag_messages(bag.path) == reference
     print(f"\n{len(leftovers)} stale /dev/shm entries after the crash; the next run was exact")
+
+
+def test_a_run_that_failed_closes_its_bag_incomplete_with_the_failure(tmp_path: Path, domain_id: int, reference: list) -> None:
+    """A node frozen (SIGSTOP) past the clock's timeout: the clock fails the run naming it, and the
+    recorder closes the bag as failed (never "complete (done)"), the failure in its metadata."""
+    scenario = write_scenario(tmp_path / "s.yaml", paper_doc(20.0, timeout_s=2.0, progress_period_s=0.1))
+    run = Run(scenario, tmp_path / "out", domain_id)
+    try:
+        run.wait_for_step(30)
+        frozen = run.pid_of("lso")
+        os.kill(frozen, signal.SIGSTOP)
+        deadline = time.monotonic() + 60
+        while "did not acknowledge" not in "".join(run.lines) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        os.kill(frozen, signal.SIGCONT)  # so that it can be stopped like the others
+        code = run.finish(timeout=60)
+    finally:
+        run.kill()
+    assert code == 1, run.text[-3000:]
+    assert "Traceback" not in run.text
+    bag = open_bag(tmp_path / "out" / "bag")
+    failure = bag.extra.get("skijump.failure", "")
+    assert not bag.complete, bag.end_reason
+    assert re.fullmatch(r"the clock reports a failed run: participant\(s\) [a-z, ]*\blso\b[a-z, ]* did not acknowledge step \d+ "
+                        r"\(t = [0-9.]+ s\) within 2 s", failure), failure  # fmt: skip
+    assert bag.end_reason == f"failed: {failure}"
+    assert assert_prefix_of_reference(bag_messages(bag.path), reference) >= 29
+
+
+@pytest.fixture
+def small_disk(tmp_path: Path):
+    """A 1 MiB tmpfs (the paper scenario's bag grows ~0.2 MB per simulated second)."""
+    mnt = tmp_path / "small"
+    mnt.mkdir()
+    res = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", str(mnt)], capture_output=True, text=True)
+    if res.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs to fill (needs root and mount(8)): {res.stderr.strip()}")
+    try:
+        yield mnt
+    finally:
+        subprocess.run(["umount", "-l", str(mnt)], check=False)
+
+
+def test_a_full_disk_ends_the_run_in_one_line_and_leaves_a_recoverable_bag(
+    small_disk: Path, tmp_path: Path, domain_id: int, reference: list
+) -> None:
+    scenario = write_scenario(tmp_path / "s.yaml", paper_doc(20.0, timeout_s=TIMEOUT_S))
+    out = small_disk / "out"
+    res = subprocess.run(launcher_cmd(scenario, out, domain_id), env=env_for(domain_id), capture_output=True, text=True,
+                         timeout=180)  # fmt: skip
+    text = res.stdout + res.stderr
+    assert res.returncode == 1, text[-3000:]
+    assert "Traceback" not in text and "Exception ignored" not in text, text[-3000:]
+    err = res.stderr.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("launch: error: node recorder exited with code 1"), res.stderr
+    assert "No space left on device" in err[0] and len(err[0]) < 500, err
+    assert "could not recover the bag of recorder recorder (No space left on device); it is left as it was" in res.stdout
+    with pytest.raises(BagError, match="was never closed"):
+        open_bag(out / "bag")  # in place, as the recorder left it
+    dest, n = recover_bag(out / "bag", "disk full", tmp_path / "recovered")  # somewhere with room
+    assert n > 0 and assert_prefix_of_reference(bag_messages(dest), reference) >= 100  # 1 MiB holds > 1 s
+
+
+def test_a_disk_too_small_for_the_figures_gives_one_line_and_no_traceback(small_disk: Path, tmp_path: Path) -> None:
+    scenario = write_scenario(tmp_path / "s.yaml", paper_doc(2.0))  # a 0.4 MB bag: room for it, not for 9 figures
+    out = small_disk / "run"
+    res = subprocess.run([sys.executable, "-m", "skijump.cli", "run", str(scenario), "--in-process", "--out", str(out)],
+                         capture_output=True, text=True, timeout=180)  # fmt: skip
+    assert res.returncode == 1, res.stdout[-2000:] + res.stderr
+    assert "Traceback" not in res.stderr and res.stderr.count("\n") == 1, res.stderr
+    assert res.stderr.startswith("skijump: error: ") and "No space left on device" in res.stderr, res.stderr
+    assert open_bag(out / "bag").complete  # what was written before the fault is intact

@@ -236,9 +236,10 @@ class Launcher:
                          f"incomplete (the original is kept in {kept})")  # fmt: skip
             except (BagError, OSError) as exc:
                 if kept.exists() and not bag.exists():
-                    kept.rename(bag)  # left as it was, to be recovered later (./skijump bag recover)
-                text = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
-                self.say(f"could not recover the bag of recorder {p.name}: {text}; it is left as it was in {bag}")
+                    kept.rename(bag)  # left as it was, to be recovered later
+                why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc).split(": ")[-1].split(";")[0]
+                self.say(f"could not recover the bag of recorder {p.name} ({why}); it is left as it was in {bag}: "
+                         f"recover it elsewhere with ./skijump bag recover {bag} --out DIR")  # fmt: skip
 
     def _supervise(self) -> int:
         clock = next((p for p in self.procs if p.name == CLOCK_NAME), None)
