@@ -99,6 +99,14 @@ def alive(out: Path) -> list[str]:
     return res.stdout.split()
 
 
+def shm_files_of(pid: int, since: float) -> set[str]:
+    """The Fast DDS shared-memory files a process has mapped or open (segments, ports, locks) that
+    were created since ``since`` (older ones, e.g. ports shared with other runs, are not the run's)."""
+    maps = Path(f"/proc/{pid}/maps").read_text().split()
+    links = [os.readlink(p) for p in Path(f"/proc/{pid}/fd").iterdir() if p.is_symlink()]
+    return {f for f in maps + links if f.startswith("/dev/shm/fastrtps_") and os.stat(f).st_ctime >= since}
+
+
 def steps_of(msgs: list[tuple[str, int, bytes]]) -> list[int]:
     return [t // 10_000_000 for topic, t, _ in msgs if topic == "/clock"]
 
@@ -118,16 +126,20 @@ def test_sigkill_of_a_node_ends_the_run_naming_it_and_leaves_a_readable_incomple
     kind: str, tmp_path: Path, domain_id: int, reference: list
 ) -> None:
     scenario = write_scenario(tmp_path / "s.yaml", paper_doc(20.0, timeout_s=TIMEOUT_S, progress_period_s=0.1))
+    t_start = time.time()
     run = Run(scenario, tmp_path / "out", domain_id)
     try:
         run.wait_for_step(30)
+        pid = run.pid_of(kind)
+        shm = shm_files_of(pid, since=t_start)
         t_kill = time.monotonic()
-        os.kill(run.pid_of(kind), signal.SIGKILL)
+        os.kill(pid, signal.SIGKILL)
         code = run.finish(timeout=60)
         elapsed = time.monotonic() - t_kill
     finally:
         run.kill()
     assert code == 1, run.text[-3000:]
+    assert shm and sorted(f for f in shm if os.path.exists(f)) == []  # the launcher removed what the killed node made
     who = "clock" if kind == "clock" else f"node {kind}"
     assert f"{who} was killed by SIGKILL" in run.err, run.err
     assert "Traceback" not in run.text

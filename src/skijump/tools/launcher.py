@@ -15,8 +15,10 @@ What it does:
 - ends cleanly: on Ctrl-C or SIGTERM it interrupts every node (SIGINT, then SIGTERM, then SIGKILL
   after grace periods) and exits 130 / 143; when any node dies it stops the rest and exits 1 with a
   message naming the node. A recorder that died without closing its bag (SIGKILL) leaves a
-  truncated MCAP file: the launcher recovers it (:func:`skijump.tools.bag.recover_bag`), marked
-  incomplete with the reason.
+  truncated MCAP file: the launcher keeps it as ``bag-unclosed`` and recovers it as ``bag``
+  (:func:`skijump.tools.bag.recover_bag`), marked incomplete with the reason;
+- cleans up: once every node has exited, it removes the Fast DDS shared-memory files in
+  ``/dev/shm`` created by the run that no live process uses (:mod:`skijump.tools.shm`).
 """
 
 from __future__ import annotations
@@ -205,6 +207,7 @@ class Launcher:
             + (f", Fast DDS profile {profile}" if profile else "")
             + f"; starting {names}"
         )
+        t_start = time.time()
         try:
             for name, module in self.todo:
                 self.procs.append(self._start(name, module, env))
@@ -212,9 +215,19 @@ class Launcher:
                 return self._supervise()
             finally:
                 self._recover_bags()
+                self._clean_shm(t_start)
         finally:
             for s, h in old.items():
                 signal.signal(s, h)
+
+    def _clean_shm(self, since: float) -> None:
+        """Every node has exited: remove the Fast DDS shared-memory files created since the run
+        started that no live process uses any more (those of a killed node, stale port files)."""
+        from skijump.tools.shm import clean_leftovers
+
+        removed = clean_leftovers(since)
+        if removed:
+            self.say(f"removed {len(removed)} Fast DDS shared-memory file(s) left by stopped nodes from /dev/shm")
 
     def _recover_bags(self) -> None:
         """A recorder that died without closing its bag (SIGKILL) left a truncated file: keep it as
