@@ -24,6 +24,7 @@ from skijump_interfaces.msg import LaunchCommand as LaunchCommandMsg
 from skijump_interfaces.msg import LsoStatus as LsoStatusMsg
 from skijump_interfaces.msg import PilotInput as PilotInputMsg
 
+from skijump.errors import LockstepError
 from skijump.models.frames import euler_to_matrix, matrix_to_quat
 from skijump.models.states import (
     GEAR_NAMES,
@@ -44,6 +45,35 @@ from skijump.sim.lockstep import NS_PER_S
 SOURCES = ("automatic", "human")
 WIND_FIELDS = {"natural": "natural", "free_air": "free_air", "steady": "steady", "periodic": "periodic",
                "random": "random_wake", "bow_gust": "bow_gust"}  # fmt: skip
+
+
+# message type -> (field, names) of its enumerations (the .msg constants are the names' indices)
+ENUMS = {
+    "AircraftState": (("phase", PHASES),),
+    "PilotInput": (("source", SOURCES),),
+    "LaunchCommand": (("action", LAUNCH_ACTIONS), ("source", SOURCES)),
+}
+
+
+def _type_name(msg) -> str:
+    """``LaunchCommand`` for an rclpy message or a rosbags one (``skijump_interfaces/msg/LaunchCommand``)."""
+    return str(getattr(msg, "__msgtype__", type(msg).__name__)).rsplit("/", 1)[-1]
+
+
+def enum_problem(msg) -> str | None:
+    """Why a message's enumeration field is out of range (None if every one is in range)."""
+    for field, names in ENUMS.get(_type_name(msg), ()):
+        value = int(getattr(msg, field))
+        if not 0 <= value < len(names):
+            allowed = ", ".join(f"{i} {n}" for i, n in enumerate(names))
+            return f"{_type_name(msg)}.{field} {value} is out of range (allowed: {allowed})"
+    return None
+
+
+def _name(names: tuple[str, ...], value: int, what: str) -> str:
+    if not 0 <= value < len(names):
+        raise LockstepError(f"{what} {value} is out of range (allowed 0..{len(names) - 1}: {', '.join(names)})")
+    return names[value]
 
 
 def time_msg(ns: int) -> Time:
@@ -123,7 +153,7 @@ def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> Aircra
 
 
 def aircraft_from_msg(m: AircraftStateMsg, t: float) -> AircraftState:
-    return AircraftState(t=t, phase=PHASES[m.phase], position_S=_a(m.position_carrier),
+    return AircraftState(t=t, phase=_name(PHASES, m.phase, "AircraftState.phase"), position_S=_a(m.position_carrier),
                          velocity_S=_a(m.velocity_carrier), euler_S=_a(m.euler_carrier), position_I=_a(m.position_inertial),
                          velocity_I=_a(m.velocity_inertial), euler_I=_a(m.euler_inertial), omega_B=_a(m.angular_velocity),
                          airspeed=m.airspeed, alpha=m.alpha, beta=m.beta, flight_path=m.flight_path,
@@ -162,7 +192,8 @@ def pilot_to_msg(p: PilotInput, step: int) -> PilotInputMsg:
 
 
 def pilot_from_msg(m: PilotInputMsg, t: float) -> PilotInput:
-    return PilotInput(t=t, stick_pitch=m.stick_pitch, stick_roll=m.stick_roll, throttle=m.throttle, source=SOURCES[m.source])
+    return PilotInput(t=t, stick_pitch=m.stick_pitch, stick_roll=m.stick_roll, throttle=m.throttle,
+                      source=_name(SOURCES, m.source, "PilotInput.source"))
 
 
 def command_to_msg(c: LaunchCommand, step: int) -> LaunchCommandMsg:
@@ -172,7 +203,8 @@ def command_to_msg(c: LaunchCommand, step: int) -> LaunchCommandMsg:
 
 
 def command_from_msg(m: LaunchCommandMsg, t: float) -> LaunchCommand:
-    return LaunchCommand(t=t, action=LAUNCH_ACTIONS[m.action], source=SOURCES[m.source], reason=m.reason)
+    return LaunchCommand(t=t, action=_name(LAUNCH_ACTIONS, m.action, "LaunchCommand.action"),
+                         source=_name(SOURCES, m.source, "LaunchCommand.source"), reason=m.reason)
 
 
 LSO_FIELDS = ("predicted_exit_time", "predicted_deck_pitch", "predicted_deck_pitch_rate", "predicted_heave_rate",

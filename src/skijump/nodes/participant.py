@@ -23,8 +23,9 @@ from skijump_interfaces.srv import Register
 
 from skijump.errors import LockstepError
 from skijump.nodes import topics
+from skijump.nodes.convert import enum_problem
 from skijump.params import Config
-from skijump.sim.lockstep import NS_PER_S, StepGate
+from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, dt_to_ns, step_count
 
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
 
@@ -49,6 +50,9 @@ class LockstepNode(Node):
         self.end_requested = False  # set in on_step to make the next tick the final one
         self.compute_s = 0.0  # wall time spent in on_step (the model's share of the run)
         self.gate = StepGate()
+        self.foreign = Foreign()
+        self._dt_ns = dt_to_ns(scenario.sim.dt_s)
+        self._final_step = step_count(scenario.sim.end_time_s, self._dt_ns)
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
         self._last_heard = time.monotonic()
@@ -66,10 +70,34 @@ class LockstepNode(Node):
         self.gate.declare(name, lag, on_final)
 
         def on_msg(msg: Any) -> None:
-            self.gate.on_input(name, int(msg.step), msg)
-            self._run_ready()
+            if self.accept_input(name, topic, msg):
+                self._run_ready()
 
         self.create_subscription(msg_type, topic, on_msg, topics.DATA_QOS)
+
+    def accept_input(self, name: str, topic: str, msg: Any) -> bool:
+        """Hold ``msg`` as input ``name`` of its step, or drop it as foreign: an out-of-range
+        enumeration, a step already past or beyond the run, or a second, different message for a
+        step (the first is kept: without a run key the two cannot be told apart)."""
+        step = int(msg.step)
+        why = enum_problem(msg)
+        if why is None and not self.gate.last_step - self.gate.inputs[name][0] < step <= self._final_step:
+            why = f"step {step} is impossible now (last step done {self.gate.last_step}, final {self._final_step})"
+        held = self.gate.held[name].get(step)
+        if why is None and held is not None:
+            if held == msg:
+                return False  # the same message again (a transport duplicate)
+            why = f"a second, different message for step {step} (the first is kept)"
+        if why is not None:
+            self.drop_foreign(topic, why)
+            return False
+        self.gate.on_input(name, step, msg)
+        return True
+
+    def drop_foreign(self, topic: str, why: str) -> None:
+        line = self.foreign.note(topic, why)
+        if line:
+            self.get_logger().warning(line)
 
     def step_time(self, step: int) -> float:
         """Sim time of a step, s, computed as the in-process runner does (k * dt)."""
@@ -126,11 +154,24 @@ class LockstepNode(Node):
         steps = self.gate.last_step + 1
         self.get_logger().info(f"compute {self.compute_s:.3f} s in {steps} steps ({reason})")
 
+    def tick_problem(self, msg: Tick) -> str | None:
+        """Why a tick cannot be this run's next tick (None if it can be)."""
+        step, time_ns = int(msg.step), msg.time.sec * NS_PER_S + msg.time.nanosec
+        held = self.gate.tick
+        if step > self.gate.last_step + 1 or time_ns != step * self._dt_ns or step > self._final_step or (
+            held is not None and held[0] == step and held[1:] != (time_ns, bool(msg.final))
+        ):
+            return f"tick {step} at {time_ns} ns is not this run's next (step {self.gate.last_step + 1}, t = k * {self._dt_ns} ns)"
+        return None
+
     def _on_tick(self, msg: Tick) -> None:
+        why = self.tick_problem(msg)
+        if why is not None:
+            self.drop_foreign(topics.TICK, why)
+            return
         self._last_heard = time.monotonic()
         self._sim_time.clock_callback(ClockMsg(clock=msg.time))
-        time_ns = msg.time.sec * NS_PER_S + msg.time.nanosec
-        if self.gate.on_tick(int(msg.step), time_ns, bool(msg.final)):
+        if self.gate.on_tick(int(msg.step), msg.time.sec * NS_PER_S + msg.time.nanosec, bool(msg.final)):
             self._run_ready()
 
     def _run_ready(self) -> None:

@@ -81,16 +81,20 @@ class RecorderNode(LockstepNode):
 
         def on_raw(data: bytes) -> None:
             msg = self.store.deserialize_cdr(data, msgtype)
-            if name == "events":
+            if name != "events":
+                if self.accept_input(name, topic, msg):
+                    self._run_ready()
+            elif self.gate.last_step < int(msg.step) <= self._final_step:
                 self.events.setdefault(int(msg.step), []).append(msg)
+                self._run_ready()
             else:
-                self.gate.on_input(name, int(msg.step), msg)
-            self._run_ready()
+                self.drop_foreign(topic, f"an event for step {msg.step}, which is past or beyond the run")
 
         self.create_subscription(msg_type, topic, on_raw, qos, raw=True)
 
     def _on_tick(self, msg: Tick) -> None:
-        self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
+        if self.tick_problem(msg) is None:
+            self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
         super()._on_tick(msg)
 
     def _events_held(self, step: int, final: bool) -> bool:
@@ -114,7 +118,12 @@ class RecorderNode(LockstepNode):
             msg = inputs[name_]
             if msg is not None:
                 write(topic, stamp_ns(msg), msg)
-        for ev in self.events.pop(step, []):
+        events = self.events.pop(step, [])
+        announced = inputs["aircraft"].event_count if inputs["aircraft"] is not None else 0
+        if len(events) > announced:  # more than the aircraft announced: the surplus is someone else's
+            self.drop_foreign(topics.EVENTS, f"{len(events)} events for step {step}, {announced} announced; "
+                                             f"recorded the first {announced}")  # fmt: skip
+        for ev in events[:announced]:
             write(topics.EVENTS, stamp_ns(ev), ev)
         if final:
             self.bag.close(True, "done")
@@ -122,7 +131,7 @@ class RecorderNode(LockstepNode):
             self.bag.flush()
 
     def on_close(self, reason: str) -> None:
-        self.bag.close(reason == "done", reason, self.failure)
+        self.bag.close(reason == "done", reason, self.failure, {"skijump.foreign_messages": str(self.foreign.count)})
 
 
 def _factory(args: argparse.Namespace, scenario: Config) -> RecorderNode:

@@ -201,3 +201,20 @@ def unique_names(names: Iterable[str]) -> list[str]:
             raise LockstepError(f"participant name {n!r} is used twice")
         seen.append(n)
     return seen
+
+
+@dataclass
+class Foreign:
+    """Messages that no participant of this run could have sent (an impossible step, an unknown
+    name, an out-of-range value, a conflicting second message for a step): dropped and counted.
+    ``note`` returns the line to log for the first ``LOUD`` of them and every ``EVERY``-th after."""
+
+    LOUD = 10
+    EVERY = 100
+    count: int = 0
+
+    def note(self, topic: str, why: str) -> str | None:
+        self.count += 1
+        if self.count <= self.LOUD or self.count % self.EVERY == 0:
+            return f"dropped a foreign message on {topic} ({self.count} so far): {why}"
+        return None

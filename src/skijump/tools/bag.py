@@ -117,7 +117,7 @@ class BagWriter:
             storage.close_chunk()
         storage.bio.flush()
 
-    def close(self, complete: bool, reason: str, failure: str | None = None) -> None:
+    def close(self, complete: bool, reason: str, failure: str | None = None, extra: dict[str, str] | None = None) -> None:
         """Write the summary and metadata: ``skijump.complete``, ``skijump.end_reason`` and, for a
         failed run, ``skijump.failure`` (which node, why). BagError if the file system refuses
         (everything flushed before stays recoverable: :func:`recover_bag`)."""
@@ -128,6 +128,8 @@ class BagWriter:
         self._writer.set_custom_data("skijump.end_reason", reason)
         if failure is not None:
             self._writer.set_custom_data("skijump.failure", failure)
+        for key, value in (extra or {}).items():
+            self._writer.set_custom_data(key, value)
         try:
             self._writer.close()
         except OSError as exc:
