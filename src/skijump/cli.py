@@ -1,6 +1,6 @@
 """``./skijump``: the project's one command-line tool.
 
-    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--in-process]
+    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--key FILE] [--in-process]
     ./skijump analyze BAG... --out DIR
     ./skijump replay BAG [--rate K | --asap] [--topics T...]
     ./skijump modes [--out DIR]
@@ -49,7 +49,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         domain = args.domain_id if args.domain_id is not None else default_domain()
         only = [n for n in args.only.split(",") if n] if args.only else None
         peers = [p for p in (args.peers or "").split(";") if p]
-        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network, peers=peers)
+        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network, peers=peers, key_file=args.key)
         launcher.run()
         has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
     if has_recorder or args.in_process:
@@ -149,6 +149,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--only", metavar="NAMES", help="comma-separated subset of nodes to start here (e.g. clock,carrier)")
     run.add_argument("--network", action="store_true", help="discover peers on the network, not only on this host")
     run.add_argument("--peers", metavar="HOSTS", help="static DDS peers, ';'-separated (ROS_STATIC_PEERS)")
+    run.add_argument("--key", type=Path, metavar="FILE",
+                     help="run key shared by every host of a multi-host run (mode 0600; default: a new key per run)")
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
 

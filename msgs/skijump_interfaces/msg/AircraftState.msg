@@ -24,3 +24,5 @@ float64 height_above_deck                    # lowest tyre above the deck surfac
 float64 height_above_sea                     # c.m. above the mean sea surface, m
 bool ready                                   # trimmed at holdback and at full power: ready for launch
 uint32 event_count                           # how many /aircraft/events messages carry this step
+string run_id                        # id of the run (from the clock); "" in a bag (the recorder strips it)
+string auth                          # HMAC-SHA256 tag under the run key (skijump.nodes.auth); "" in a bag

@@ -10,3 +10,5 @@ float64 sim_time                     # s
 float64 wall_time                    # s since the first tick
 float64 real_time_factor             # sim time / wall time over the run, -
 string message                       # e.g. the error naming a participant that timed out
+string run_id                        # id of the run (from the clock); "" in a bag (the recorder strips it)
+string auth                          # HMAC-SHA256 tag under the run key (skijump.nodes.auth); "" in a bag

@@ -13,3 +13,5 @@ geometry_msgs/Vector3 euler                  # x roll, y pitch (bow up +), z yaw
 geometry_msgs/Vector3 euler_rate             # time derivatives of euler, rad/s
 geometry_msgs/Vector3 angular_velocity       # omega_SI expressed in S, rad/s
 geometry_msgs/Vector3 angular_acceleration   # d(omega_SI)/dt expressed in S, rad/s^2
+string run_id                        # id of the run (from the clock); "" in a bag (the recorder strips it)
+string auth                          # HMAC-SHA256 tag under the run key (skijump.nodes.auth); "" in a bag

@@ -11,3 +11,5 @@ uint8 SOURCE_HUMAN=1                 # a person at the LSO console
 uint8 source
 string reason                        # free text: why (policy, gate that failed, operator)
 builtin_interfaces/Time received     # wall-clock time a human command was received (zero if automatic)
+string run_id                        # id of the run (from the clock); "" in a bag (the recorder strips it)
+string auth                          # HMAC-SHA256 tag under the run key (skijump.nodes.auth); "" in a bag

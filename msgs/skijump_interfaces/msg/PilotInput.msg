@@ -8,3 +8,5 @@ uint8 SOURCE_AUTOMATIC=0             # the pilot model
 uint8 SOURCE_HUMAN=1                 # a person at the pilot console
 uint8 source
 builtin_interfaces/Time received     # wall-clock time a human input was received (zero if automatic)
+string run_id                        # id of the run (from the clock); "" in a bag (the recorder strips it)
+string auth                          # HMAC-SHA256 tag under the run key (skijump.nodes.auth); "" in a bag

@@ -4,3 +4,5 @@ uint64 step                          # macro step index k
 builtin_interfaces/Time time         # sim time t_k = k * dt
 float64 dt                           # macro step (exchange period), s
 bool final                           # last tick of the run: finish, flush, acknowledge and exit
+string run_id                        # id of the run (from the clock); "" in a bag (the recorder strips it)
+string auth                          # HMAC-SHA256 tag under the run key (skijump.nodes.auth); "" in a bag

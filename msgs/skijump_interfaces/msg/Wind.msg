@@ -14,3 +14,5 @@ geometry_msgs/Vector3 periodic         # periodic wake tied to the carrier's pit
 geometry_msgs/Vector3 random_wake      # random wake (component 4), in I, m/s
 geometry_msgs/Vector3 bow_gust         # up-gust ahead of the ramp lip (model assumption), in I, m/s
 float64 wind_over_deck                 # magnitude of the air velocity relative to the deck, m/s
+string run_id                        # id of the run (from the clock); "" in a bag (the recorder strips it)
+string auth                          # HMAC-SHA256 tag under the run key (skijump.nodes.auth); "" in a bag

@@ -23,10 +23,15 @@ from skijump_interfaces.srv import Register, StepN
 from std_srvs.srv import Trigger
 
 from skijump.nodes import topics
+from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, proof, scenario_hash, verify
 from skijump.nodes.convert import time_msg
 from skijump.nodes.runtime import run_node
 from skijump.params import Config
-from skijump.sim.lockstep import NS_PER_S, ClockCore, dt_to_ns, step_count
+from skijump.sim.lockstep import NS_PER_S, ClockCore, Foreign, dt_to_ns, step_count
+from skijump.sim.scenario import scenario_text
+from skijump.yamlsafe import short
+
+PROBE_S = 1.0  # wall time the clock listens for another run on its domain before the first tick
 
 
 class ClockNode(Node):
@@ -48,10 +53,18 @@ class ClockNode(Node):
         self._t_tick = 0.0  # wall time the current tick went out
         self._pace_timer = None
         self._last_progress = 0.0
-        self._tick_pub = self.create_publisher(Tick, topics.TICK, topics.PROTOCOL_QOS)
+        self.signer = Signer(key_from_env(), new_run_id())
+        self.scenario_hash = scenario_hash(scenario_text(scenario))
+        self.instances: dict[str, str] = {}  # participant -> the instance (process) registered under it
+        self.foreign = Foreign()
+        self._probing = True  # the first PROBE_S: is another run on the domain?
+        self._tick_pub = SignedPublisher(self.create_publisher(Tick, topics.TICK, topics.PROTOCOL_QOS), topics.TICK, self.signer)
         self._clock_pub = self.create_publisher(ClockMsg, topics.CLOCK, topics.CLOCK_QOS)
-        self._status_pub = self.create_publisher(ClockStatus, topics.STATUS, topics.STATUS_QOS)
+        self._status_pub = SignedPublisher(self.create_publisher(ClockStatus, topics.STATUS, topics.STATUS_QOS), topics.STATUS,
+                                           self.signer)  # fmt: skip
         self.create_subscription(StepAck, topics.ACK, self._on_ack, topics.PROTOCOL_QOS)
+        self.create_subscription(ClockStatus, topics.STATUS, self._on_other_status, topics.STATUS_QOS)
+        self._probe_timer = self.create_timer(PROBE_S, self._end_probe, clock=self._steady)
         self.create_service(Register, topics.REGISTER, self._on_register)
         self.create_service(Trigger, topics.PAUSE, self._on_pause)
         self.create_service(Trigger, topics.RESUME, self._on_resume)
@@ -61,8 +74,33 @@ class ClockNode(Node):
 
     def start(self) -> None:
         expected = ", ".join(self.core.expected)
-        self.get_logger().info(f"waiting for {len(self.core.expected)} participant(s): {expected}")
+        keyed = "authenticated with the run key" if self.signer.key is not None else "without a run key (not authenticated)"
+        self.get_logger().info(f"run {self.signer.run_id}, {keyed}; waiting for {len(self.core.expected)} participant(s): {expected}")
         self._publish_status()
+
+    def _on_other_status(self, msg: ClockStatus) -> None:
+        if msg.run_id == self.signer.run_id or self.done:
+            return  # our own
+        active = msg.state in (ClockStatus.STATE_WAITING, ClockStatus.STATE_RUNNING, ClockStatus.STATE_PAUSED)
+        if self._probing and active:
+            self._fail(f"domain {self.domain_id} already has a run in progress (id {msg.run_id[:32]}); "
+                       "use another --domain-id or wait for it to end")  # fmt: skip
+        else:
+            self._foreign(topics.STATUS, f"the status of another clock (run {msg.run_id[:32]!r})")
+
+    def _end_probe(self) -> None:
+        self.destroy_timer(self._probe_timer)
+        self._probing = False
+        self._advance()
+
+    def _foreign(self, topic: str, why: str) -> None:
+        line = self.foreign.note(topic, why)
+        if line:
+            self.get_logger().warning(line)
+
+    @property
+    def domain_id(self) -> int:
+        return self.context.get_domain_id()
 
     def close(self, reason: str) -> None:
         if not self.done:
@@ -72,14 +110,33 @@ class ClockNode(Node):
 
     # -- services ---------------------------------------------------------------------------------
     def _on_register(self, req: Register.Request, resp: Register.Response) -> Register.Response:
-        resp.accepted, resp.message = self.core.register(req.participant)
+        resp.accepted, resp.message = self._admit(req)
         resp.dt = self.core.dt_ns / NS_PER_S
         if resp.accepted:
+            resp.run_id = self.signer.run_id
+            key = self.signer.key
+            resp.proof = proof(key, "accepted", resp.run_id, req.instance) if key is not None else ""
             self.get_logger().info(f"registered {req.participant} ({len(self.core.registered)}/{len(self.core.expected)})")
             self._advance()
         else:
-            self.get_logger().warning(f"refused {req.participant}: {resp.message}")
+            self.get_logger().warning(f"refused {short(req.participant)}: {resp.message}")
         return resp
+
+    def _admit(self, req: Register.Request) -> tuple[bool, str]:
+        """Whether a registration request is this run's (the key, the scenario, one process per name)."""
+        name, key = req.participant, self.signer.key
+        if key is not None and not verify(proof(key, name, req.scenario_hash, req.instance), req.proof):
+            return False, f"{short(name)!r} did not prove knowledge of the run key (start it with the run's --key FILE)"
+        if req.scenario_hash != self.scenario_hash:
+            return False, (f"{short(name)!r} runs another scenario (hash {short(req.scenario_hash, 12)}, this run "
+                           f"{self.scenario_hash[:12]}): start every node with the same scenario file")  # fmt: skip
+        held = self.instances.get(name)
+        if held is not None and held != req.instance:
+            return False, f"duplicate participant: {name!r} is already registered by another process"
+        accepted, message = self.core.register(name)
+        if accepted:
+            self.instances[name] = req.instance
+        return accepted, message
 
     def _on_pause(self, _req: Trigger.Request, resp: Trigger.Response) -> Trigger.Response:
         self.core.pause()
@@ -113,7 +170,15 @@ class ClockNode(Node):
         return self.core.time_ns(step) / NS_PER_S
 
     def _on_ack(self, msg: StepAck) -> None:
-        if msg.participant not in self.core.registered or self.done:
+        if self.done:
+            return
+        why = self.signer.problem(topics.ACK, msg)
+        if why is None and msg.participant not in self.core.registered:
+            why = f"an acknowledgement from {short(msg.participant)!r}, which is not a registered participant"
+        if why is None and int(msg.step) > self.core.step:
+            why = f"{msg.participant!r} acknowledged step {msg.step} before its tick was sent (now {self.core.step})"
+        if why is not None:
+            self._foreign(topics.ACK, why)
             return
         if msg.end_run and int(msg.step) == self.core.step:
             self.core.end_after_current()
@@ -122,7 +187,7 @@ class ClockNode(Node):
 
     def _advance(self) -> None:
         """Publish the next tick if the protocol, pause state and pacing allow it now."""
-        if self.done or not self.core.all_registered:
+        if self.done or self._probing or not self.core.all_registered:
             return
         if self.core.finished:
             self._finish()
@@ -165,6 +230,8 @@ class ClockNode(Node):
         self.state = ClockStatus.STATE_FINISHED
         wall = time.monotonic() - (self._t_start or time.monotonic())
         self.message = f"run complete: {self.core.step} steps, sim {self._sim_s(self.core.step):.3f} s, wall {wall:.3f} s"
+        if self.foreign.count:
+            self.message += f", {self.foreign.count} foreign message(s) dropped"
         self._publish_status()
         self.get_logger().info(f"{self.message}, real-time factor {self._rtf():.2f}")
         self.done = True

@@ -10,7 +10,9 @@ reports a failure or falls silent for longer than the scenario's clock timeout.
 
 from __future__ import annotations
 
+import secrets
 import time
+from collections.abc import Callable
 from typing import Any
 
 from rclpy.clock import Clock, ClockType
@@ -23,9 +25,11 @@ from skijump_interfaces.srv import Register
 
 from skijump.errors import LockstepError
 from skijump.nodes import topics
+from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
 from skijump.nodes.convert import enum_problem
 from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, dt_to_ns, step_count
+from skijump.sim.scenario import scenario_text
 
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
 
@@ -57,11 +61,35 @@ class LockstepNode(Node):
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
         self._last_heard = time.monotonic()
         self._registered = False
+        self.signer = Signer(key_from_env())  # the run id comes with the registration reply
+        self.instance = secrets.token_hex(8)
+        self._early: list[Callable[[], None]] = []  # messages received before the registration reply
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
         self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
         self.create_subscription(ClockStatus, topics.STATUS, self._on_status, topics.STATUS_QOS)
         self._register = self.create_client(Register, topics.REGISTER)
         self._watchdog = self.create_timer(0.2, self._check, clock=self._steady)
+
+    def create_publisher(self, msg_type: Any, topic: str, *args: Any, **kwargs: Any) -> Any:
+        """Every publisher of a run's message type signs what it publishes (run id and tag)."""
+        pub = super().create_publisher(msg_type, topic, *args, **kwargs)
+        return SignedPublisher(pub, topic, self.signer) if "auth" in msg_type.get_fields_and_field_types() else pub
+
+    def until_registered(self, handle: Callable[[], None]) -> bool:
+        """True once registered; before, ``handle`` is kept to run when the reply arrives (the run
+        id is not known yet, and a transient-local sample is delivered only once)."""
+        if self._registered:
+            return True
+        self._early.append(handle)
+        return False
+
+    def publishers_of(self, topic: str) -> str:
+        """Who publishes on ``topic``, as the ROS graph says (node names are self-declared)."""
+        try:
+            infos = self.get_publishers_info_by_topic(topic)
+        except Exception:  # the graph is not available (shutting down)
+            return "unknown"
+        return ", ".join(f"{i.node_name} (gid {bytes(i.endpoint_gid[:12]).hex()})" for i in infos) or "none"
 
     # -- for subclasses -------------------------------------------------------------------------
     def add_input(self, name: str, msg_type: Any, topic: str, lag: int = 0, on_final: bool = False) -> None:
@@ -70,17 +98,17 @@ class LockstepNode(Node):
         self.gate.declare(name, lag, on_final)
 
         def on_msg(msg: Any) -> None:
-            if self.accept_input(name, topic, msg):
+            if self.until_registered(lambda: on_msg(msg)) and self.accept_input(name, topic, msg):
                 self._run_ready()
 
         self.create_subscription(msg_type, topic, on_msg, topics.DATA_QOS)
 
-    def accept_input(self, name: str, topic: str, msg: Any) -> bool:
+    def accept_input(self, name: str, topic: str, msg: Any, verified: bool = False) -> bool:
         """Hold ``msg`` as input ``name`` of its step, or drop it as foreign: an out-of-range
         enumeration, a step already past or beyond the run, or a second, different message for a
         step (the first is kept: without a run key the two cannot be told apart)."""
-        step = int(msg.step)
-        why = enum_problem(msg)
+        step = int(msg.step)  # ``verified``: run id and tag were checked by the caller
+        why = (None if verified else self.signer.problem(topic, msg)) or enum_problem(msg)
         if why is None and not self.gate.last_step - self.gate.inputs[name][0] < step <= self._final_step:
             why = f"step {step} is impossible now (last step done {self.gate.last_step}, final {self._final_step})"
         held = self.gate.held[name].get(step)
@@ -97,7 +125,7 @@ class LockstepNode(Node):
     def drop_foreign(self, topic: str, why: str) -> None:
         line = self.foreign.note(topic, why)
         if line:
-            self.get_logger().warning(line)
+            self.get_logger().warning(f"{line}; publishers on {topic}: {self.publishers_of(topic)}")
 
     def step_time(self, step: int) -> float:
         """Sim time of a step, s, computed as the in-process runner does (k * dt)."""
@@ -118,13 +146,17 @@ class LockstepNode(Node):
             raise LockstepError(f"{self.participant}: no lockstep clock answered within {limit:g} s")
         # A service reply can be lost while the client's reply reader is still being discovered
         # (rmw: "failed to send response"), or on a lossy link: ask again until the clock answers
-        # (registering twice is harmless), or until its first tick shows we take part anyway.
+        # (a repeated request of this process, same instance, is answered again).
         deadline = time.monotonic() + limit
+        digest = scenario_hash(scenario_text(self.scenario))
+        key = self.signer.key
+        request = Register.Request(participant=self.participant, scenario_hash=digest, instance=self.instance,
+                                   proof=proof(key, self.participant, digest, self.instance) if key else "")  # fmt: skip
         reply = None
-        while reply is None and self.gate.last_step < 0 and self.gate.tick is None:
-            future = self._register.call_async(Register.Request(participant=self.participant))
+        while reply is None:
+            future = self._register.call_async(request)
             retry_at = time.monotonic() + REGISTER_RETRY_S
-            while not future.done() and time.monotonic() < retry_at and self.gate.tick is None:
+            while not future.done() and time.monotonic() < retry_at:
                 if time.monotonic() > deadline:
                     raise LockstepError(f"{self.participant}: registration with the clock timed out after {limit:g} s")
                 self.executor.spin_once(timeout_sec=0.05)  # type: ignore[union-attr]
@@ -132,11 +164,18 @@ class LockstepNode(Node):
                 reply = future.result()
             else:
                 self._register.remove_pending_request(future)
-        if reply is not None and not reply.accepted:
+        if not reply.accepted:
             raise LockstepError(f"{self.participant}: the clock refused registration: {reply.message}")
+        if key is not None and not verify(proof(key, "accepted", reply.run_id, self.instance), reply.proof):
+            raise LockstepError(f"{self.participant}: the registration reply does not prove the run key: "
+                                "it is not this run's clock (another run on the domain, or another --key)")  # fmt: skip
+        self.signer.run_id = reply.run_id
         self._registered = True
         self._last_heard = time.monotonic()
         self.get_logger().info("registered with the lockstep clock")
+        early, self._early = self._early, []
+        for handle in early:
+            handle()
 
     def fail(self, message: str) -> None:
         """End this node's part in a failed run: exit code 1, and ``message`` is the reason every
@@ -156,6 +195,9 @@ class LockstepNode(Node):
 
     def tick_problem(self, msg: Tick) -> str | None:
         """Why a tick cannot be this run's next tick (None if it can be)."""
+        problem = self.signer.problem(topics.TICK, msg)
+        if problem is not None:
+            return problem
         step, time_ns = int(msg.step), msg.time.sec * NS_PER_S + msg.time.nanosec
         held = self.gate.tick
         if step > self.gate.last_step + 1 or time_ns != step * self._dt_ns or step > self._final_step or (
@@ -165,6 +207,8 @@ class LockstepNode(Node):
         return None
 
     def _on_tick(self, msg: Tick) -> None:
+        if not self.until_registered(lambda: self._on_tick(msg)):
+            return
         why = self.tick_problem(msg)
         if why is not None:
             self.drop_foreign(topics.TICK, why)
@@ -189,6 +233,12 @@ class LockstepNode(Node):
                 self.done = True
 
     def _on_status(self, msg: ClockStatus) -> None:
+        if not self._registered:
+            return  # not yet this run's clock (the latest status is sent again on change)
+        why = self.signer.problem(topics.STATUS, msg)
+        if why is not None:
+            self.drop_foreign(topics.STATUS, why)
+            return
         self._last_heard = time.monotonic()
         if msg.state == ClockStatus.STATE_FAILED:
             self.fail(f"the clock reports a failed run: {msg.message}")

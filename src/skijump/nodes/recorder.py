@@ -80,9 +80,16 @@ class RecorderNode(LockstepNode):
         qos = topics.DATA_QOS
 
         def on_raw(data: bytes) -> None:
+            if not self.until_registered(lambda: on_raw(data)):
+                return
             msg = self.store.deserialize_cdr(data, msgtype)
+            why = self.signer.problem(topic, msg)
+            if why is not None:
+                self.drop_foreign(topic, why)
+                return
+            msg.run_id = msg.auth = ""  # verified: recorded without them (bags do not depend on the run)
             if name != "events":
-                if self.accept_input(name, topic, msg):
+                if self.accept_input(name, topic, msg, verified=True):
                     self._run_ready()
             elif self.gate.last_step < int(msg.step) <= self._final_step:
                 self.events.setdefault(int(msg.step), []).append(msg)
@@ -93,7 +100,7 @@ class RecorderNode(LockstepNode):
         self.create_subscription(msg_type, topic, on_raw, qos, raw=True)
 
     def _on_tick(self, msg: Tick) -> None:
-        if self.tick_problem(msg) is None:
+        if self._registered and self.tick_problem(msg) is None:
             self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
         super()._on_tick(msg)
 
@@ -110,6 +117,7 @@ class RecorderNode(LockstepNode):
     def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         write = self.bag.write_message
         tick = self.ticks.pop(step)
+        tick.run_id = tick.auth = ""  # verified on receipt; recorded without them
         # /clock of step k is the tick's time, as the clock published it (rebuilt from the tick, so
         # the recorder need not hold /clock, which the clock may publish to nobody else)
         self.bag.write(topics.CLOCK, time_ns, serialize_message(Clock(clock=tick.time)))

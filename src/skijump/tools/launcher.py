@@ -35,6 +35,7 @@ from pathlib import Path
 from typing import IO
 
 from skijump.errors import BagError, ConfigError, SkijumpError
+from skijump.nodes.auth import KEY_ENV
 from skijump.params import Config
 from skijump.sim.scenario import NODE_KINDS
 
@@ -116,6 +117,7 @@ class Launcher:
         network: bool = False,
         stream: IO[str] | None = None,
         peers: Sequence[str] = (),
+        key_file: Path | None = None,
     ) -> None:
         self.scenario_path = scenario_path
         self.scenario = scenario
@@ -124,6 +126,8 @@ class Launcher:
         self.network = network
         self.peers = tuple(peers) or static_peers()
         self.todo = plan(scenario, only)
+        self.whole = not only
+        self.key_file = key_file
         self.stream = stream or sys.stdout
         self.procs: list[NodeProcess] = []
         self._lock = threading.Lock()
@@ -196,6 +200,12 @@ class Launcher:
         """Start the nodes, supervise them, return 0 on a complete run (raises LaunchError otherwise)."""
         self.out.mkdir(parents=True, exist_ok=True)
         env = node_env(self.domain_id, self.network, self.peers)
+        key = self._run_key()
+        if key is not None:
+            env[KEY_ENV] = str(key)
+        else:
+            env.pop(KEY_ENV, None)
+            self.say("no run key (a part of a run without --key FILE): messages are not authenticated")
         old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
         names = ", ".join(n for n, _ in self.todo)
         scope = "network (subnet)" if self.network else "local host"
@@ -228,6 +238,20 @@ class Launcher:
         removed = clean_leftovers(since)
         if removed:
             self.say(f"removed {len(removed)} Fast DDS shared-memory file(s) left by stopped nodes from /dev/shm")
+
+    def _run_key(self) -> Path | None:
+        """The run key file: ``--key FILE`` (checked), or a new one in the output directory when this
+        launcher starts the whole run; None for a part of a run without ``--key``."""
+        from skijump.nodes.auth import read_key, write_key
+
+        if self.key_file is not None:
+            read_key(self.key_file)  # a clear ConfigError now, not one per node
+            return self.key_file.resolve()
+        if not self.whole:
+            return None
+        path = self.out / "run.key"
+        path.unlink(missing_ok=True)  # a previous attempt's (no bag was written with it)
+        return write_key(path)
 
     def _recover_bags(self) -> None:
         """A recorder that died without closing its bag (SIGKILL) left a truncated file: keep it as
@@ -317,6 +341,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--only", default=None, help="comma-separated subset of nodes to start here")
     p.add_argument("--network", action="store_true", help="discovery on the subnet (multicast)")
     p.add_argument("--peers", default="", help="semicolon-separated static peers (ROS_STATIC_PEERS)")
+    p.add_argument("--key", type=Path, default=None, help="run key file shared by every host (mode 0600)")
     args = p.parse_args(argv)
     try:
         if not 0 <= args.domain_id <= 232:
@@ -324,7 +349,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         scenario = load_scenario(args.scenario)
         only = [n for n in args.only.split(",") if n] if args.only else None
         peers = [x for x in args.peers.split(";") if x.strip()]
-        launcher = Launcher(args.scenario.resolve(), scenario, args.out.resolve(), args.domain_id, only, args.network, peers=peers)
+        launcher = Launcher(args.scenario.resolve(), scenario, args.out.resolve(), args.domain_id, only, args.network, peers=peers,
+                            key_file=args.key)  # fmt: skip
         return launcher.run()
     except LaunchError as exc:
         print(f"launch: error: {exc}", file=sys.stderr)

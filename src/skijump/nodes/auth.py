@@ -1,0 +1,164 @@
+"""Run identity and message authentication at the application layer (docs/security.md).
+
+A run has an id (random, chosen by the clock) and a scenario hash (SHA-256 of the validated
+scenario, defaults filled in). With a run key (32 random bytes in a file of mode 0600: generated
+per run by the launcher, or shared with ``--key FILE``; its path reaches the nodes as
+``SKIJUMP_KEY_FILE``, never the key itself), every lockstep and data message carries
+``auth`` = HMAC-SHA256(key, topic + canonical encoding of every other field, run id and step
+included); registration requests and replies carry proofs of the key. A message whose tag does not
+verify is dropped and counted. Without a key, tags are empty and nothing is verified (the run id
+still keeps runs apart).
+
+The canonical encoding walks the message's fields in definition order (rclpy messages and rosbags
+messages alike), so a tag does not depend on CDR padding or on the library that decoded it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import hmac
+import os
+import secrets
+import stat
+import struct
+from pathlib import Path
+from typing import Any
+
+from skijump.errors import ConfigError
+
+KEY_ENV = "SKIJUMP_KEY_FILE"
+KEY_BYTES = 32
+
+
+def new_run_id() -> str:
+    return secrets.token_hex(8)
+
+
+def scenario_hash(scenario_yaml: str) -> str:
+    return hashlib.sha256(scenario_yaml.encode("utf-8")).hexdigest()
+
+
+def write_key(path: Path) -> Path:
+    """Create a new random run key file (mode 0600; refuses to overwrite)."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    with os.fdopen(fd, "w") as f:
+        f.write(secrets.token_hex(KEY_BYTES) + "\n")
+    return path
+
+
+def read_key(path: Path) -> bytes:
+    """The key of a key file; ConfigError if it is unreadable, malformed or readable by others."""
+    try:
+        mode = path.stat().st_mode
+        text = path.read_text(encoding="ascii").strip()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError("--key", f"cannot read the run key file {path}: {getattr(exc, 'strerror', None) or exc}") from None
+    if mode & (stat.S_IRWXG | stat.S_IRWXO):
+        raise ConfigError("--key", f"run key file {path} is accessible by others (mode {stat.S_IMODE(mode):o}); chmod 600 it")
+    try:
+        key = bytes.fromhex(text)
+    except ValueError:
+        key = b""
+    if len(key) < 16:
+        raise ConfigError("--key", f"run key file {path} does not hold a key of at least 16 bytes in hex")
+    return key
+
+
+def key_from_env() -> bytes | None:
+    path = os.environ.get(KEY_ENV)
+    return read_key(Path(path)) if path else None
+
+
+def _fields(msg: Any) -> list[str]:
+    if hasattr(msg, "get_fields_and_field_types"):  # rclpy
+        return list(msg.get_fields_and_field_types())
+    # rosbags: constants (upper case in ROS) and __msgtype__ are dataclass fields too; ROS field names are lower case
+    return [f.name for f in dataclasses.fields(msg) if f.name == f.name.lower() and not f.name.startswith("__")]
+
+
+def _encode(value: Any, out: list[bytes]) -> None:
+    if isinstance(value, bool):
+        out.append(b"T" if value else b"F")
+    elif isinstance(value, int):
+        out.append(b"i" + str(value).encode() + b";")
+    elif isinstance(value, float):
+        out.append(b"d" + struct.pack("<d", value))
+    elif isinstance(value, str):
+        data = value.encode("utf-8")
+        out.append(b"s" + str(len(data)).encode() + b":" + data)
+    elif isinstance(value, list | tuple) or type(value).__name__ in ("ndarray", "array"):
+        items = list(value)
+        out.append(b"[" + str(len(items)).encode() + b":")
+        for item in items:
+            _encode(item.item() if hasattr(item, "item") and not _is_msg(item) else item, out)
+    elif _is_msg(value):
+        out.append(b"{")
+        for name in _fields(value):
+            _encode(getattr(value, name), out)
+        out.append(b"}")
+    else:  # numpy scalars of a rosbags message
+        _encode(value.item(), out)
+
+
+def _is_msg(value: Any) -> bool:
+    return hasattr(value, "get_fields_and_field_types") or dataclasses.is_dataclass(value)
+
+
+def canonical(msg: Any, skip: str = "auth") -> bytes:
+    """The message's fields (but ``skip``) in definition order, unambiguously encoded."""
+    out: list[bytes] = [b"{"]
+    for name in _fields(msg):
+        if name != skip:
+            _encode(getattr(msg, name), out)
+    out.append(b"}")
+    return b"".join(out)
+
+
+def tag(key: bytes, topic: str, msg: Any) -> str:
+    return hmac.new(key, topic.encode() + b"\0" + canonical(msg), hashlib.sha256).hexdigest()
+
+
+def proof(key: bytes, *parts: str) -> str:
+    """A proof of the key over a registration's fields."""
+    return hmac.new(key, b"\0".join(p.encode() for p in ("skijump-register", *parts)), hashlib.sha256).hexdigest()
+
+
+def verify(expected: str, got: str) -> bool:
+    return hmac.compare_digest(expected, got)
+
+
+class Signer:
+    """The run's key and id as one node knows them: signs what it publishes, checks what it reads."""
+
+    def __init__(self, key: bytes | None, run_id: str = "") -> None:
+        self.key = key
+        self.run_id = run_id
+
+    def sign(self, topic: str, msg: Any) -> Any:
+        msg.run_id = self.run_id
+        msg.auth = tag(self.key, topic, msg) if self.key is not None else ""
+        return msg
+
+    def problem(self, topic: str, msg: Any) -> str | None:
+        """Why ``msg`` is not this run's (None if it is)."""
+        if msg.run_id != self.run_id:
+            return f"it belongs to another run (id {msg.run_id[:32]!r}, this run {self.run_id!r})"
+        if self.key is not None and not verify(tag(self.key, topic, msg), str(msg.auth)):
+            return "its authentication tag does not verify under the run key"
+        return None
+
+
+class SignedPublisher:
+    """A publisher that signs every message (:class:`Signer`) before publishing it."""
+
+    def __init__(self, publisher: Any, topic: str, signer: Signer) -> None:
+        self._pub = publisher
+        self._topic = topic
+        self._signer = signer
+
+    def publish(self, msg: Any) -> None:
+        self._pub.publish(self._signer.sign(self._topic, msg))
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._pub, name)
