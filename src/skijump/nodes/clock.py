@@ -31,7 +31,7 @@ from skijump.sim.lockstep import NS_PER_S, ClockCore, Foreign, dt_to_ns, step_co
 from skijump.sim.scenario import scenario_text
 from skijump.yamlsafe import short
 
-PROBE_S = 1.0  # wall time the clock listens for another run on its domain before the first tick
+PROBE_S = 1.0  # wall time the clock listens at least for another run on its domain before the first tick
 
 
 class ClockNode(Node):
@@ -57,7 +57,7 @@ class ClockNode(Node):
         self.scenario_hash = scenario_hash(scenario_text(scenario))
         self.instances: dict[str, str] = {}  # participant -> the instance (process) registered under it
         self.foreign = Foreign()
-        self._probing = True  # the first PROBE_S: is another run on the domain?
+        self._probing = True  # no tick during the first PROBE_S: is another run on the domain?
         self._tick_pub = SignedPublisher(self.create_publisher(Tick, topics.TICK, topics.PROTOCOL_QOS), topics.TICK, self.signer)
         self._clock_pub = self.create_publisher(ClockMsg, topics.CLOCK, topics.CLOCK_QOS)
         self._status_pub = SignedPublisher(self.create_publisher(ClockStatus, topics.STATUS, topics.STATUS_QOS), topics.STATUS,
@@ -82,7 +82,7 @@ class ClockNode(Node):
         if msg.run_id == self.signer.run_id or self.done:
             return  # our own
         active = msg.state in (ClockStatus.STATE_WAITING, ClockStatus.STATE_RUNNING, ClockStatus.STATE_PAUSED)
-        if self._probing and active:
+        if active and self.core.step < 0:  # until the first tick: this run has not started yet
             self._fail(f"domain {self.domain_id} already has a run in progress (id {msg.run_id[:32]}); "
                        "use another --domain-id or wait for it to end")  # fmt: skip
         else:

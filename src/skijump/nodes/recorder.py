@@ -134,7 +134,7 @@ class RecorderNode(LockstepNode):
         for ev in events[:announced]:
             write(topics.EVENTS, stamp_ns(ev), ev)
         if final:
-            self.bag.close(True, "done")
+            self.on_close("done")
         elif step % FLUSH_STEPS == FLUSH_STEPS - 1:
             self.bag.flush()
 
