@@ -95,12 +95,26 @@ def scenario_file(tmp_path: Path, name: str, end_time_s: float, **changes) -> Pa
     return write_scenario(tmp_path / f"{name}.yaml", doc)
 
 
+def run_key(tmp_path: Path) -> Path:
+    """The run key shared by the run and its consoles (a console without it cannot command)."""
+    from skijump.nodes.auth import write_key
+
+    path = tmp_path / "run.key"
+    return path if path.exists() else write_key(path)
+
+
+def console_env(domain_id: int, tmp_path: Path) -> dict[str, str]:
+    from skijump.nodes.auth import KEY_ENV
+
+    return {**env_for(domain_id), KEY_ENV: str(run_key(tmp_path))}
+
+
 def start_run(scenario: Path, out: Path, domain_id: int) -> tuple[subprocess.Popen, Path]:
     log = out.parent / f"{out.name}.log"
     # the launcher alone (./skijump run without its analysis step): every node its own process
     proc = subprocess.Popen([sys.executable, "-m", "skijump.tools.launcher", str(scenario), "--out", str(out),
-                             "--domain-id", str(domain_id)], env=env_for(domain_id), stdout=log.open("w"),
-                            stderr=subprocess.STDOUT)  # fmt: skip
+                             "--domain-id", str(domain_id), "--key", str(run_key(out.parent))], env=env_for(domain_id),
+                            stdout=log.open("w"), stderr=subprocess.STDOUT)  # fmt: skip
     return proc, log
 
 
@@ -157,7 +171,7 @@ def test_human_nodes_without_consoles_never_block_and_pace_the_run(tmp_path: Pat
 # -- LSO console: LAUNCH releases the holdback ----------------------------------------------------------
 def test_launch_from_the_lso_console_releases_the_holdback(tmp_path: Path, domain_id: int, terminal: Terminal) -> None:
     path = scenario_file(tmp_path, "human_lso", 6.0)
-    terminal.start(console("lso", domain_id), env_for(domain_id))
+    terminal.start(console("lso", domain_id), console_env(domain_id, tmp_path))
     proc, log = start_run(path, tmp_path / "run", domain_id)
     terminal.wait("the run with the LSO node listening, the aircraft ready, t_sim >= 1 s",
                   lambda s: "LSO node listening" in s and "ready YES" in s and "LSO MODEL advice" in s and sim_t(s) >= 1.0,
@@ -241,7 +255,7 @@ def replay_pitch(scenario, pilots: list, commands: list) -> list[float]:
 
 def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Path, domain_id: int, terminal: Terminal) -> None:
     path = scenario_file(tmp_path, "human_pilot", 5.0)
-    terminal.start(console("pilot", domain_id, "--dead-zone", "0.1", "--axis-pitch", "1"), env_for(domain_id))
+    terminal.start(console("pilot", domain_id, "--dead-zone", "0.1", "--axis-pitch", "1"), console_env(domain_id, tmp_path))
     joy = subprocess.Popen([sys.executable, "-c", JOY_DRIVER, "0.0", "0.73"], env=env_for(domain_id), text=True,
                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
     proc, log = start_run(path, tmp_path / "run", domain_id)

@@ -194,3 +194,45 @@ def test_a_second_launcher_on_the_domain_is_refused_and_the_first_run_is_untouch
     assert code == 0, first.text[-3000:]
     bag = open_bag(tmp_path / "a" / "bag")
     assert bag.complete and bag_messages(bag.path) == reference_of(doc, tmp_path / "ref")
+
+
+# A console without the run key: it knows the run id (from the clock's status) and sends LAUNCH.
+KEYLESS_CONSOLE = r"""
+import rclpy
+from skijump_interfaces.msg import ClockStatus, LaunchCommand
+from skijump.nodes import topics as T
+from skijump.nodes.auth import sign_console
+rclpy.init()
+node = rclpy.create_node("keyless_console")
+pub = node.create_publisher(LaunchCommand, T.LSO_CONSOLE, T.COMMAND_QOS)
+status = []
+node.create_subscription(ClockStatus, T.STATUS, status.append, T.STATUS_QOS)
+sent = 0
+while rclpy.ok() and sent < 20:
+    rclpy.spin_once(node, timeout_sec=0.1)
+    if status and status[-1].state == ClockStatus.STATE_RUNNING:
+        msg = LaunchCommand(step=0, action=LaunchCommand.ACTION_LAUNCH, source=LaunchCommand.SOURCE_HUMAN, reason="LSO console")
+        pub.publish(sign_console(T.LSO_CONSOLE, msg, status[-1]))
+        sent += 1
+print(f"intruder: sent {sent} LAUNCH", flush=True)
+"""
+
+
+def test_a_console_without_the_run_key_cannot_launch(tmp_path: Path, domain_id: int) -> None:
+    doc = yaml.safe_load((Path(__file__).resolve().parents[2] / "scenarios" / "human_lso.yaml").read_text(encoding="utf-8"))
+    doc["sim"]["end_time_s"] = 3.0
+    scenario = write_scenario(tmp_path / "s.yaml", doc)
+    run = Run(scenario, tmp_path / "out", domain_id)
+    console = intruder(KEYLESS_CONSOLE, domain_id)  # no SKIJUMP_KEY_FILE in its environment
+    try:
+        said = console.communicate(timeout=60)[0]
+        code = run.finish(timeout=120)
+    finally:
+        console.kill()
+    assert "intruder: sent 20 LAUNCH" in said, said
+    assert code == 0, run.text[-3000:]
+    assert "a console message ignored: its authentication tag does not verify under the run key" in run.text
+    bag = open_bag(tmp_path / "out" / "bag")
+    kinds = [bag.decode(m).kind for m in bag.messages(["/aircraft/events"])]
+    actions = {bag.decode(m).action for m in bag.messages(["/lso/launch_command"])}
+    assert "release" not in kinds and actions == {2}, (kinds, actions)  # HOLD throughout: the aircraft stays restrained

@@ -25,6 +25,7 @@ from skijump.consoles.base import (
     sim_time,
     wall_msg,
 )
+from skijump.nodes.auth import sign_console
 
 HELP = "keys: l LAUNCH   h HOLD   a ABORT   q quit"
 ACTION_NAMES = ("NONE", "LAUNCH", "HOLD", "ABORT")
@@ -50,6 +51,7 @@ class LsoConsole(Console):
                      ord("a"): LaunchCommand.ACTION_ABORT, ord("A"): LaunchCommand.ACTION_ABORT}  # fmt: skip
         self.deck = self.lso = self.aircraft = self.command = self.status = None
         self.sent: list[str] = []
+        self.topic = topics.LSO_CONSOLE  # signed for the run (skijump.nodes.auth.sign_console)
         self.pub = node.create_publisher(LaunchCommand, topics.LSO_CONSOLE, topics.COMMAND_QOS)
         sensor = qos_profile_sensor_data
         node.create_subscription(DeckState, topics.DECK_STATE, self._set("deck"), sensor)
@@ -74,7 +76,7 @@ class LsoConsole(Console):
             msg.header.frame_id = "carrier"
             if self.deck is not None:
                 msg.header.stamp = self.deck.header.stamp  # the sim time the person was looking at
-            self.pub.publish(msg)
+            self.pub.publish(sign_console(self.topic, msg, self.status))
             t = "" if self.deck is None else f" at t_sim {sim_time(self.deck):.2f} s"
             lost = "" if self.pub.get_subscription_count() else " (NOT delivered: no LSO node listening)"
             self.sent = [*self.sent[-2:], f"{ACTION_NAMES[action]}{t}{lost}"]

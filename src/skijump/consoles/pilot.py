@@ -29,6 +29,7 @@ from skijump.consoles.base import (
     sim_time,
     wall_msg,
 )
+from skijump.nodes.auth import sign_console
 from skijump.sim.human import ConsoleStick, JoyMapping
 
 KEYS = {
@@ -63,6 +64,7 @@ class PilotConsole(Console):
         self.aircraft = self.deck = self.in_use = self.status = self.event = None
         self.joy_count = 0
         self.last_source = "-"
+        self.topic = topics.PILOT_CONSOLE  # signed for the run (skijump.nodes.auth.sign_console)
         self.pub = node.create_publisher(PilotInput, topics.PILOT_CONSOLE, topics.STATUS_QOS)
         sensor = qos_profile_sensor_data
         node.create_subscription(AircraftState, topics.AIRCRAFT_STATE, self._set("aircraft"), sensor)
@@ -97,7 +99,7 @@ class PilotConsole(Console):
         msg.header.frame_id = "body"
         if self.aircraft is not None:
             msg.header.stamp = self.aircraft.header.stamp  # the sim time the person was looking at
-        self.pub.publish(msg)
+        self.pub.publish(sign_console(self.topic, msg, self.status))
         self.last_source = source
 
     def on_key(self, key: int) -> bool:

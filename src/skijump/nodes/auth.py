@@ -149,6 +149,12 @@ class Signer:
         return None
 
 
+def sign_console(topic: str, msg: Any, status: Any) -> Any:
+    """Sign a console's message for the run its latest clock status names, with the key of
+    ``SKIJUMP_KEY_FILE`` (without it, only the run id: a keyed run's LSO and pilot ignore it)."""
+    return Signer(key_from_env(), str(getattr(status, "run_id", ""))).sign(topic, msg)
+
+
 class SignedPublisher:
     """A publisher that signs every message (:class:`Signer`) before publishing it."""
 

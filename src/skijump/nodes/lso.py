@@ -42,6 +42,8 @@ class LsoNode(LockstepNode):
         self.status_pub = self.create_publisher(LsoStatus, topics.LSO_STATUS, topics.DATA_QOS)
 
     def _on_console(self, msg: LaunchCommand) -> None:
+        if not self.console_ok(topics.LSO_CONSOLE, msg):
+            return
         action = LAUNCH_ACTIONS[msg.action] if msg.action < len(LAUNCH_ACTIONS) else f"code {msg.action}"
         ok, why = self.held.offer(action, time.time_ns())
         log = self.get_logger()

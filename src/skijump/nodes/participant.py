@@ -83,6 +83,13 @@ class LockstepNode(Node):
         self._early.append(handle)
         return False
 
+    def console_ok(self, topic: str, msg: Any) -> bool:
+        """Whether a console's message is this run's and, with a run key, signed with it."""
+        why = self.signer.problem(topic, msg) if self._registered else "it came before this node registered"
+        if why is not None:
+            self.drop_foreign(topic, f"a console message ignored: {why} (a console needs SKIJUMP_KEY_FILE=<run>/run.key)")
+        return why is None
+
     def publishers_of(self, topic: str) -> str:
         """Who publishes on ``topic``, as the ROS graph says (node names are self-declared)."""
         try:

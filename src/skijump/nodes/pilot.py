@@ -37,6 +37,8 @@ class PilotNode(LockstepNode):
         self.pub = self.create_publisher(PilotInput, topics.PILOT_INPUT, topics.DATA_QOS)
 
     def _on_console(self, msg: PilotInput) -> None:
+        if not self.console_ok(topics.PILOT_CONSOLE, msg):
+            return
         if not self.held.offer(msg.stick_pitch, msg.stick_roll, msg.throttle, time.time_ns()):
             self.get_logger().warning("pilot console input with a non-finite value ignored")
 
