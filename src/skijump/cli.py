@@ -8,6 +8,7 @@
     ./skijump bench lockstep | run
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
+    ./skijump key FILE
     ./skijump env-plot SCENARIO [--out DIR]
     ./skijump bag info BAG | recover BAG [--out DEST]
     ./skijump clock pause|resume|step N|status [--domain-id N]
@@ -96,6 +97,17 @@ def cmd_bag(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_key(args: argparse.Namespace) -> int:
+    from skijump.nodes.auth import write_key
+
+    try:
+        write_key(args.file)
+    except FileExistsError:
+        raise ConfigError("FILE", f"{args.file} exists; a run key is never overwritten") from None
+    print(f"{args.file}: new run key (mode 0600); give it to every host with --key {args.file}, and to consoles as SKIJUMP_KEY_FILE")
+    return 0
+
+
 def cmd_env_plot(args: argparse.Namespace) -> int:
     from skijump.sim.scenario import load_scenario
     from skijump.tools.env_plot import plot_environment
@@ -179,6 +191,10 @@ def build_parser() -> argparse.ArgumentParser:
     bag.add_argument("bag", type=Path, help="bag folder")
     bag.add_argument("--out", type=Path, help="recover: folder of the new bag (default BAG-recovered beside it)")
     bag.set_defaults(func=cmd_bag)
+
+    key = sub.add_parser("key", help="create a run key file (mode 0600) to share with --key FILE between hosts and consoles")
+    key.add_argument("file", type=Path)
+    key.set_defaults(func=cmd_key)
 
     env = sub.add_parser("env-plot", help="draw a scenario's deck profile, a sample of deck motion and airwake (PNG)")
     env.add_argument("scenario", type=Path)

@@ -5,9 +5,12 @@ of step k (the tick, the deck state, wind, aircraft and gear states, the events 
 state announces, pilot input, launch command and LSO status), then writes them in a fixed order
 with their sim times as log times, so the bag is complete and the same run after run. The bag is
 closed at the normal end (metadata ``skijump.complete: "true"``), and on Ctrl-C, SIGTERM or a
-failed run (``"false"``, with the reason), holding every step completed until then. Every
+failed run (``"false"``, with the reason and ``skijump.failure``), holding every step completed
+until then. Every message is verified (run id, tag: :mod:`skijump.nodes.auth`) and recorded with
+``run_id`` and ``auth`` emptied; foreign messages are dropped and counted
+(``skijump.foreign_messages``). A write error (a full disk) ends the run naming it. Every
 ``FLUSH_STEPS`` steps the pending MCAP chunk goes to the file, so a SIGKILLed recorder (which
-cannot close its bag) loses only the steps since; the launcher recovers such a bag
+cannot close its bag) loses only the steps since; the launcher recovers such a bag into a new one
 (:func:`skijump.tools.bag.recover_bag`). See :mod:`skijump.tools.bag` for the format.
 """
 

@@ -5,18 +5,25 @@ option), CDR-serialized messages with their definitions embedded (MCAP schemas /
 ``message_definition`` column), so any ROS 2 tool can decode the bag without this project.
 
 Self-describing: the bag's metadata ``custom_data`` holds ``skijump.scenario`` (the validated
-scenario, YAML), ``skijump.complete`` ("true" only when the run ended normally) and
-``skijump.end_reason``; ``scenario.yaml`` is also written beside the storage file.
+scenario, YAML), ``skijump.complete`` ("true" only when the run ended normally),
+``skijump.end_reason``, for a failed run ``skijump.failure`` (which node, why) and, from the
+recorder, ``skijump.foreign_messages`` (messages dropped as not this run's); ``scenario.yaml`` is
+also written beside the storage file.
 
 Log times are sim times (ns): the same scenario and seed give the same bag contents run after run.
 
-A bag whose writer never closed it (its recorder was SIGKILLed) has no ``metadata.yaml`` and an MCAP
-file without its summary; :func:`open_bag` refuses it with a :class:`~skijump.errors.BagError` that
-says so, and :func:`recover_bag` (called by the launcher when its recorder dies, or
-``python -m skijump.tools.bag recover BAG``) rewrites it from every complete record, marked
-incomplete. The writer fills MCAP chunks of up to 1 MiB before writing them out; the recorder
-ends a chunk every few steps (:meth:`BagWriter.flush`), so a killed recorder loses only the
-last few steps it wrote.
+Never lying: every MCAP chunk carries its CRC-32 (rosbags writes 0; :class:`BagWriter` fills it
+in), and :func:`open_bag` verifies every chunk (:func:`check_chunks`), the metadata (read as hostile
+input) and every connection's type against this version's definitions before anything is read,
+refusing with one line. ``./skijump bag info`` lists damaged chunks by number, offset and time.
+
+A bag whose writer never closed it (its recorder was SIGKILLed, or the disk filled) has no
+``metadata.yaml`` and an MCAP file without its summary; :func:`open_bag` refuses it with a
+:class:`~skijump.errors.BagError` that says so, and :func:`recover_bag` writes a new bag from
+every complete record, marked incomplete, never changing the original (``./skijump bag recover``;
+the launcher keeps the original as ``bag-unclosed``). It refuses a bag that is not ours. The
+recorder ends a chunk every few steps (:meth:`BagWriter.flush`), so a killed recorder loses only
+the last few steps it wrote.
 """
 
 from __future__ import annotations
