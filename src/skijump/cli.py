@@ -1,6 +1,6 @@
 """``./skijump``: the project's one command-line tool.
 
-    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--in-process]
+    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--key FILE] [--in-process]
     ./skijump analyze BAG... --out DIR
     ./skijump replay BAG [--rate K | --asap] [--topics T...]
     ./skijump modes [--out DIR]
@@ -8,8 +8,9 @@
     ./skijump bench lockstep | run
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
+    ./skijump key FILE
     ./skijump env-plot SCENARIO [--out DIR]
-    ./skijump bag info|recover BAG
+    ./skijump bag info BAG | recover BAG [--out DEST]
     ./skijump clock pause|resume|step N|status [--domain-id N]
 
 Every subcommand answers ``--help``. Errors are printed as one line naming what was wrong (exit
@@ -23,7 +24,7 @@ import sys
 import time
 from pathlib import Path
 
-from skijump.errors import ConfigError, SkijumpError
+from skijump.errors import BagError, ConfigError, SkijumpError
 from skijump.tools.cliargs import default_domain, domain_id
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -49,7 +50,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         domain = args.domain_id if args.domain_id is not None else default_domain()
         only = [n for n in args.only.split(",") if n] if args.only else None
         peers = [p for p in (args.peers or "").split(";") if p]
-        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network, peers=peers)
+        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network, peers=peers, key_file=args.key)
         launcher.run()
         has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
     if has_recorder or args.in_process:
@@ -72,16 +73,38 @@ def _fmt(v: object) -> str:
 
 
 def cmd_bag(args: argparse.Namespace) -> int:
-    from skijump.tools.bag import open_bag, recover_bag
+    from skijump.tools.bag import check_chunks, open_bag, recover_bag
 
     if args.action == "recover":
-        n = recover_bag(args.bag, "bag recovered after the recorder died")
-        print(f"{args.bag}: recovered {n} message(s); marked incomplete")
+        dest, n = recover_bag(args.bag, "bag recovered after the recorder died", args.out)
+        print(f"{args.bag}: recovered {n} message(s) into {dest}, marked incomplete; {args.bag} is unchanged")
         return 0
-    bag = open_bag(args.bag)
-    print(f"{bag.path}: {'complete' if bag.complete else 'INCOMPLETE'} ({bag.end_reason or 'no end reason'})")
+    bag = open_bag(args.bag, damaged_ok=True)
+    state = "complete" if bag.complete and not bag.damaged else "INCOMPLETE" if not bag.damaged else "DAMAGED"
+    print(f"{bag.path}: {state} ({bag.end_reason or 'no end reason'})")
+    for key, value in sorted(bag.extra.items()):
+        if key not in ("skijump.complete", "skijump.end_reason"):
+            print(f"  {key}: {value}")
     for topic, count in bag.counts.items():
         print(f"  {topic:24s} {bag.topics[topic]:40s} {count}")
+    checks = [check_chunks(f) for f in sorted(bag.path.glob("*.mcap"))]
+    chunks, verified, unchecked = (sum(getattr(c, k) for c in checks) for k in ("chunks", "verified", "unchecked"))
+    print(f"  chunks: {chunks}, CRC verified: {verified}, without CRC: {unchecked}, problems: {len(bag.damaged)}")
+    for problem in bag.damaged:
+        print(f"  DAMAGED {problem}")
+    if bag.damaged:
+        raise BagError(f"bag {bag.path} is damaged: {len(bag.damaged)} problem(s), listed above")
+    return 0
+
+
+def cmd_key(args: argparse.Namespace) -> int:
+    from skijump.nodes.auth import write_key
+
+    try:
+        write_key(args.file)
+    except FileExistsError:
+        raise ConfigError("FILE", f"{args.file} exists; a run key is never overwritten") from None
+    print(f"{args.file}: new run key (mode 0600); give it to every host with --key {args.file}, and to consoles as SKIJUMP_KEY_FILE")
     return 0
 
 
@@ -142,6 +165,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--only", metavar="NAMES", help="comma-separated subset of nodes to start here (e.g. clock,carrier)")
     run.add_argument("--network", action="store_true", help="discover peers on the network, not only on this host")
     run.add_argument("--peers", metavar="HOSTS", help="static DDS peers, ';'-separated (ROS_STATIC_PEERS)")
+    run.add_argument("--key", type=Path, metavar="FILE",
+                     help="run key shared by every host of a multi-host run (mode 0600; default: a new key per run)")
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
 
@@ -165,10 +190,15 @@ def build_parser() -> argparse.ArgumentParser:
     modes.add_modes_arguments(md)
     md.set_defaults(func=modes.cmd_modes)
 
-    bag = sub.add_parser("bag", help="inspect a bag (info), or recover one its recorder left open (recover)")
+    bag = sub.add_parser("bag", help="inspect and verify a bag (info), or recover one its recorder left open into a new bag (recover)")
     bag.add_argument("action", choices=["info", "recover"])
     bag.add_argument("bag", type=Path, help="bag folder")
+    bag.add_argument("--out", type=Path, help="recover: folder of the new bag (default BAG-recovered beside it)")
     bag.set_defaults(func=cmd_bag)
+
+    key = sub.add_parser("key", help="create a run key file (mode 0600) to share with --key FILE between hosts and consoles")
+    key.add_argument("file", type=Path)
+    key.set_defaults(func=cmd_key)
 
     env = sub.add_parser("env-plot", help="draw a scenario's deck profile, a sample of deck motion and airwake (PNG)")
     env.add_argument("scenario", type=Path)
@@ -211,6 +241,10 @@ def main(argv: list[str] | None = None) -> int:
     except SkijumpError as exc:
         print(f"skijump: error: {exc}", file=sys.stderr)
         return int(getattr(exc, "code", 1))
+    except OSError as exc:  # a full disk or another I/O fault while writing outputs
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"skijump: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("skijump: interrupted", file=sys.stderr)
         return 130

@@ -10,7 +10,9 @@ reports a failure or falls silent for longer than the scenario's clock timeout.
 
 from __future__ import annotations
 
+import secrets
 import time
+from collections.abc import Callable
 from typing import Any
 
 from rclpy.clock import Clock, ClockType
@@ -23,8 +25,11 @@ from skijump_interfaces.srv import Register
 
 from skijump.errors import LockstepError
 from skijump.nodes import topics
+from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
+from skijump.nodes.convert import enum_problem
 from skijump.params import Config
-from skijump.sim.lockstep import NS_PER_S, StepGate
+from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, dt_to_ns, step_count
+from skijump.sim.scenario import scenario_text
 
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
 
@@ -45,18 +50,53 @@ class LockstepNode(Node):
         self.participant = name
         self.done = False
         self.exit_code = 0
+        self.failure: str | None = None  # why the run failed, as this node learned it (see fail)
         self.end_requested = False  # set in on_step to make the next tick the final one
         self.compute_s = 0.0  # wall time spent in on_step (the model's share of the run)
         self.gate = StepGate()
+        self.foreign = Foreign()
+        self._dt_ns = dt_to_ns(scenario.sim.dt_s)
+        self._final_step = step_count(scenario.sim.end_time_s, self._dt_ns)
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
         self._last_heard = time.monotonic()
         self._registered = False
+        self.signer = Signer(key_from_env())  # the run id comes with the registration reply
+        self.instance = secrets.token_hex(8)
+        self._early: list[Callable[[], None]] = []  # messages received before the registration reply
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
         self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
         self.create_subscription(ClockStatus, topics.STATUS, self._on_status, topics.STATUS_QOS)
         self._register = self.create_client(Register, topics.REGISTER)
         self._watchdog = self.create_timer(0.2, self._check, clock=self._steady)
+
+    def create_publisher(self, msg_type: Any, topic: str, *args: Any, **kwargs: Any) -> Any:
+        """Every publisher of a run's message type signs what it publishes (run id and tag)."""
+        pub = super().create_publisher(msg_type, topic, *args, **kwargs)
+        return SignedPublisher(pub, topic, self.signer) if "auth" in msg_type.get_fields_and_field_types() else pub
+
+    def until_registered(self, handle: Callable[[], None]) -> bool:
+        """True once registered; before, ``handle`` is kept to run when the reply arrives (the run
+        id is not known yet, and a transient-local sample is delivered only once)."""
+        if self._registered:
+            return True
+        self._early.append(handle)
+        return False
+
+    def console_ok(self, topic: str, msg: Any) -> bool:
+        """Whether a console's message is this run's and, with a run key, signed with it."""
+        why = self.signer.problem(topic, msg) if self._registered else "it came before this node registered"
+        if why is not None:
+            self.drop_foreign(topic, f"a console message ignored: {why} (a console needs SKIJUMP_KEY_FILE=<run>/run.key)")
+        return why is None
+
+    def publishers_of(self, topic: str) -> str:
+        """Who publishes on ``topic``, as the ROS graph says (node names are self-declared)."""
+        try:
+            infos = self.get_publishers_info_by_topic(topic)
+        except Exception:  # the graph is not available (shutting down)
+            return "unknown"
+        return ", ".join(f"{i.node_name} (gid {bytes(i.endpoint_gid[:12]).hex()})" for i in infos) or "none"
 
     # -- for subclasses -------------------------------------------------------------------------
     def add_input(self, name: str, msg_type: Any, topic: str, lag: int = 0, on_final: bool = False) -> None:
@@ -65,10 +105,34 @@ class LockstepNode(Node):
         self.gate.declare(name, lag, on_final)
 
         def on_msg(msg: Any) -> None:
-            self.gate.on_input(name, int(msg.step), msg)
-            self._run_ready()
+            if self.until_registered(lambda: on_msg(msg)) and self.accept_input(name, topic, msg):
+                self._run_ready()
 
         self.create_subscription(msg_type, topic, on_msg, topics.DATA_QOS)
+
+    def accept_input(self, name: str, topic: str, msg: Any, verified: bool = False) -> bool:
+        """Hold ``msg`` as input ``name`` of its step, or drop it as foreign: an out-of-range
+        enumeration, a step already past or beyond the run, or a second, different message for a
+        step (the first is kept: without a run key the two cannot be told apart)."""
+        step = int(msg.step)  # ``verified``: run id and tag were checked by the caller
+        why = (None if verified else self.signer.problem(topic, msg)) or enum_problem(msg)
+        if why is None and not self.gate.last_step - self.gate.inputs[name][0] < step <= self._final_step:
+            why = f"step {step} is impossible now (last step done {self.gate.last_step}, final {self._final_step})"
+        held = self.gate.held[name].get(step)
+        if why is None and held is not None:
+            if held == msg:
+                return False  # the same message again (a transport duplicate)
+            why = f"a second, different message for step {step} (the first is kept)"
+        if why is not None:
+            self.drop_foreign(topic, why)
+            return False
+        self.gate.on_input(name, step, msg)
+        return True
+
+    def drop_foreign(self, topic: str, why: str) -> None:
+        line = self.foreign.note(topic, why)
+        if line:
+            self.get_logger().warning(f"{line}; publishers on {topic}: {self.publishers_of(topic)}")
 
     def step_time(self, step: int) -> float:
         """Sim time of a step, s, computed as the in-process runner does (k * dt)."""
@@ -89,13 +153,17 @@ class LockstepNode(Node):
             raise LockstepError(f"{self.participant}: no lockstep clock answered within {limit:g} s")
         # A service reply can be lost while the client's reply reader is still being discovered
         # (rmw: "failed to send response"), or on a lossy link: ask again until the clock answers
-        # (registering twice is harmless), or until its first tick shows we take part anyway.
+        # (a repeated request of this process, same instance, is answered again).
         deadline = time.monotonic() + limit
+        digest = scenario_hash(scenario_text(self.scenario))
+        key = self.signer.key
+        request = Register.Request(participant=self.participant, scenario_hash=digest, instance=self.instance,
+                                   proof=proof(key, self.participant, digest, self.instance) if key else "")  # fmt: skip
         reply = None
-        while reply is None and self.gate.last_step < 0 and self.gate.tick is None:
-            future = self._register.call_async(Register.Request(participant=self.participant))
+        while reply is None:
+            future = self._register.call_async(request)
             retry_at = time.monotonic() + REGISTER_RETRY_S
-            while not future.done() and time.monotonic() < retry_at and self.gate.tick is None:
+            while not future.done() and time.monotonic() < retry_at:
                 if time.monotonic() > deadline:
                     raise LockstepError(f"{self.participant}: registration with the clock timed out after {limit:g} s")
                 self.executor.spin_once(timeout_sec=0.05)  # type: ignore[union-attr]
@@ -103,22 +171,58 @@ class LockstepNode(Node):
                 reply = future.result()
             else:
                 self._register.remove_pending_request(future)
-        if reply is not None and not reply.accepted:
+        if not reply.accepted:
             raise LockstepError(f"{self.participant}: the clock refused registration: {reply.message}")
+        if key is not None and not verify(proof(key, "accepted", reply.run_id, self.instance), reply.proof):
+            raise LockstepError(f"{self.participant}: the registration reply does not prove the run key: "
+                                "it is not this run's clock (another run on the domain, or another --key)")  # fmt: skip
+        self.signer.run_id = reply.run_id
         self._registered = True
         self._last_heard = time.monotonic()
         self.get_logger().info("registered with the lockstep clock")
+        early, self._early = self._early, []
+        for handle in early:
+            handle()
+
+    def fail(self, message: str) -> None:
+        """End this node's part in a failed run: exit code 1, and ``message`` is the reason every
+        later :meth:`close` gives (so a bag is never closed as "done" after a failure)."""
+        self.get_logger().error(message)
+        if self.failure is None:
+            self.failure = message
+        self.exit_code = 1
+        self.done = True
 
     def close(self, reason: str) -> None:
+        if self.failure is not None:
+            reason = f"failed: {self.failure}"
         self.on_close(reason)
         steps = self.gate.last_step + 1
         self.get_logger().info(f"compute {self.compute_s:.3f} s in {steps} steps ({reason})")
 
+    def tick_problem(self, msg: Tick) -> str | None:
+        """Why a tick cannot be this run's next tick (None if it can be)."""
+        problem = self.signer.problem(topics.TICK, msg)
+        if problem is not None:
+            return problem
+        step, time_ns = int(msg.step), msg.time.sec * NS_PER_S + msg.time.nanosec
+        held = self.gate.tick
+        if step > self.gate.last_step + 1 or time_ns != step * self._dt_ns or step > self._final_step or (
+            held is not None and held[0] == step and held[1:] != (time_ns, bool(msg.final))
+        ):
+            return f"tick {step} at {time_ns} ns is not this run's next (step {self.gate.last_step + 1}, t = k * {self._dt_ns} ns)"
+        return None
+
     def _on_tick(self, msg: Tick) -> None:
+        if not self.until_registered(lambda: self._on_tick(msg)):
+            return
+        why = self.tick_problem(msg)
+        if why is not None:
+            self.drop_foreign(topics.TICK, why)
+            return
         self._last_heard = time.monotonic()
         self._sim_time.clock_callback(ClockMsg(clock=msg.time))
-        time_ns = msg.time.sec * NS_PER_S + msg.time.nanosec
-        if self.gate.on_tick(int(msg.step), time_ns, bool(msg.final)):
+        if self.gate.on_tick(int(msg.step), msg.time.sec * NS_PER_S + msg.time.nanosec, bool(msg.final)):
             self._run_ready()
 
     def _run_ready(self) -> None:
@@ -127,6 +231,8 @@ class LockstepNode(Node):
             t0 = time.perf_counter()
             self.on_step(step, time_ns, inputs, final)
             self.compute_s += time.perf_counter() - t0
+            if self.failure is not None:
+                return  # the step failed (fail was called): it is not acknowledged
             self._ack.publish(StepAck(participant=self.participant, step=step, end_run=self.end_requested))
             if final:
                 # the process exits next: make sure the clock has the last acknowledgement first
@@ -134,14 +240,16 @@ class LockstepNode(Node):
                 self.done = True
 
     def _on_status(self, msg: ClockStatus) -> None:
+        if not self._registered:
+            return  # not yet this run's clock (the latest status is sent again on change)
+        why = self.signer.problem(topics.STATUS, msg)
+        if why is not None:
+            self.drop_foreign(topics.STATUS, why)
+            return
         self._last_heard = time.monotonic()
         if msg.state == ClockStatus.STATE_FAILED:
-            self.get_logger().error(f"the clock reports a failed run: {msg.message}")
-            self.exit_code = 1
-            self.done = True
+            self.fail(f"the clock reports a failed run: {msg.message}")
 
     def _check(self) -> None:
         if self._registered and time.monotonic() - self._last_heard > self._silence_limit:
-            self.get_logger().error(f"no word from the lockstep clock for {self._silence_limit:g} s; giving up")
-            self.exit_code = 1
-            self.done = True
+            self.fail(f"no word from the lockstep clock for {self._silence_limit:g} s; giving up")

@@ -5,9 +5,12 @@ of step k (the tick, the deck state, wind, aircraft and gear states, the events 
 state announces, pilot input, launch command and LSO status), then writes them in a fixed order
 with their sim times as log times, so the bag is complete and the same run after run. The bag is
 closed at the normal end (metadata ``skijump.complete: "true"``), and on Ctrl-C, SIGTERM or a
-failed run (``"false"``, with the reason), holding every step completed until then. Every
+failed run (``"false"``, with the reason and ``skijump.failure``), holding every step completed
+until then. Every message is verified (run id, tag: :mod:`skijump.nodes.auth`) and recorded with
+``run_id`` and ``auth`` emptied; foreign messages are dropped and counted
+(``skijump.foreign_messages``). A write error (a full disk) ends the run naming it. Every
 ``FLUSH_STEPS`` steps the pending MCAP chunk goes to the file, so a SIGKILLed recorder (which
-cannot close its bag) loses only the steps since; the launcher recovers such a bag
+cannot close its bag) loses only the steps since; the launcher recovers such a bag into a new one
 (:func:`skijump.tools.bag.recover_bag`). See :mod:`skijump.tools.bag` for the format.
 """
 
@@ -80,17 +83,28 @@ class RecorderNode(LockstepNode):
         qos = topics.DATA_QOS
 
         def on_raw(data: bytes) -> None:
+            if not self.until_registered(lambda: on_raw(data)):
+                return
             msg = self.store.deserialize_cdr(data, msgtype)
-            if name == "events":
+            why = self.signer.problem(topic, msg)
+            if why is not None:
+                self.drop_foreign(topic, why)
+                return
+            msg.run_id = msg.auth = ""  # verified: recorded without them (bags do not depend on the run)
+            if name != "events":
+                if self.accept_input(name, topic, msg, verified=True):
+                    self._run_ready()
+            elif self.gate.last_step < int(msg.step) <= self._final_step:
                 self.events.setdefault(int(msg.step), []).append(msg)
+                self._run_ready()
             else:
-                self.gate.on_input(name, int(msg.step), msg)
-            self._run_ready()
+                self.drop_foreign(topic, f"an event for step {msg.step}, which is past or beyond the run")
 
         self.create_subscription(msg_type, topic, on_raw, qos, raw=True)
 
     def _on_tick(self, msg: Tick) -> None:
-        self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
+        if self._registered and self.tick_problem(msg) is None:
+            self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
         super()._on_tick(msg)
 
     def _events_held(self, step: int, final: bool) -> bool:
@@ -98,8 +112,15 @@ class RecorderNode(LockstepNode):
         return state is not None and len(self.events.get(step, ())) >= state.event_count and step in self.ticks
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
+        try:
+            self._record(step, time_ns, inputs, final)
+        except OSError as exc:  # a full disk or an I/O error: the run cannot be recorded
+            self.fail(f"cannot write the bag {self.bag.path}: {exc.strerror or exc} (at step {step})")
+
+    def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         write = self.bag.write_message
         tick = self.ticks.pop(step)
+        tick.run_id = tick.auth = ""  # verified on receipt; recorded without them
         # /clock of step k is the tick's time, as the clock published it (rebuilt from the tick, so
         # the recorder need not hold /clock, which the clock may publish to nobody else)
         self.bag.write(topics.CLOCK, time_ns, serialize_message(Clock(clock=tick.time)))
@@ -108,15 +129,20 @@ class RecorderNode(LockstepNode):
             msg = inputs[name_]
             if msg is not None:
                 write(topic, stamp_ns(msg), msg)
-        for ev in self.events.pop(step, []):
+        events = self.events.pop(step, [])
+        announced = inputs["aircraft"].event_count if inputs["aircraft"] is not None else 0
+        if len(events) > announced:  # more than the aircraft announced: the surplus is someone else's
+            self.drop_foreign(topics.EVENTS, f"{len(events)} events for step {step}, {announced} announced; "
+                                             f"recorded the first {announced}")  # fmt: skip
+        for ev in events[:announced]:
             write(topics.EVENTS, stamp_ns(ev), ev)
         if final:
-            self.bag.close(True, "done")
+            self.on_close("done")
         elif step % FLUSH_STEPS == FLUSH_STEPS - 1:
             self.bag.flush()
 
     def on_close(self, reason: str) -> None:
-        self.bag.close(reason == "done", reason)
+        self.bag.close(reason == "done", reason, self.failure, {"skijump.foreign_messages": str(self.foreign.count)})
 
 
 def _factory(args: argparse.Namespace, scenario: Config) -> RecorderNode:

@@ -15,8 +15,10 @@ What it does:
 - ends cleanly: on Ctrl-C or SIGTERM it interrupts every node (SIGINT, then SIGTERM, then SIGKILL
   after grace periods) and exits 130 / 143; when any node dies it stops the rest and exits 1 with a
   message naming the node. A recorder that died without closing its bag (SIGKILL) leaves a
-  truncated MCAP file: the launcher recovers it (:func:`skijump.tools.bag.recover_bag`), marked
-  incomplete with the reason.
+  truncated MCAP file: the launcher keeps it as ``bag-unclosed`` and recovers it as ``bag``
+  (:func:`skijump.tools.bag.recover_bag`), marked incomplete with the reason;
+- cleans up: once every node has exited, it removes the Fast DDS shared-memory files in
+  ``/dev/shm`` created by the run that no live process uses (:mod:`skijump.tools.shm`).
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ from pathlib import Path
 from typing import IO
 
 from skijump.errors import BagError, ConfigError, SkijumpError
+from skijump.nodes.auth import KEY_ENV
 from skijump.params import Config
 from skijump.sim.scenario import NODE_KINDS
 
@@ -114,6 +117,7 @@ class Launcher:
         network: bool = False,
         stream: IO[str] | None = None,
         peers: Sequence[str] = (),
+        key_file: Path | None = None,
     ) -> None:
         self.scenario_path = scenario_path
         self.scenario = scenario
@@ -122,6 +126,8 @@ class Launcher:
         self.network = network
         self.peers = tuple(peers) or static_peers()
         self.todo = plan(scenario, only)
+        self.whole = not only
+        self.key_file = key_file
         self.stream = stream or sys.stdout
         self.procs: list[NodeProcess] = []
         self._lock = threading.Lock()
@@ -194,6 +200,12 @@ class Launcher:
         """Start the nodes, supervise them, return 0 on a complete run (raises LaunchError otherwise)."""
         self.out.mkdir(parents=True, exist_ok=True)
         env = node_env(self.domain_id, self.network, self.peers)
+        key = self._run_key()
+        if key is not None:
+            env[KEY_ENV] = str(key)
+        else:
+            env.pop(KEY_ENV, None)
+            self.say("no run key (a part of a run without --key FILE): messages are not authenticated")
         old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
         names = ", ".join(n for n, _ in self.todo)
         scope = "network (subnet)" if self.network else "local host"
@@ -205,6 +217,7 @@ class Launcher:
             + (f", Fast DDS profile {profile}" if profile else "")
             + f"; starting {names}"
         )
+        t_start = time.time()
         try:
             for name, module in self.todo:
                 self.procs.append(self._start(name, module, env))
@@ -212,13 +225,37 @@ class Launcher:
                 return self._supervise()
             finally:
                 self._recover_bags()
+                self._clean_shm(t_start)
         finally:
             for s, h in old.items():
                 signal.signal(s, h)
 
+    def _clean_shm(self, since: float) -> None:
+        """Every node has exited: remove the Fast DDS shared-memory files created since the run
+        started that no live process uses any more (those of a killed node, stale port files)."""
+        from skijump.tools.shm import clean_leftovers
+
+        removed = clean_leftovers(since)
+        if removed:
+            self.say(f"removed {len(removed)} Fast DDS shared-memory file(s) left by stopped nodes from /dev/shm")
+
+    def _run_key(self) -> Path | None:
+        """The run key file: ``--key FILE`` (checked), or a new one in the output directory when this
+        launcher starts the whole run; None for a part of a run without ``--key``."""
+        from skijump.nodes.auth import read_key, write_key
+
+        if self.key_file is not None:
+            read_key(self.key_file)  # a clear ConfigError now, not one per node
+            return self.key_file.resolve()
+        if not self.whole:
+            return None
+        path = self.out / "run.key"
+        path.unlink(missing_ok=True)  # a previous attempt's (no bag was written with it)
+        return write_key(path)
+
     def _recover_bags(self) -> None:
-        """A recorder that died without closing its bag (SIGKILL) left a truncated file: recover
-        every complete record of it, marked incomplete (the run has failed already)."""
+        """A recorder that died without closing its bag (SIGKILL) left a truncated file: keep it as
+        ``bag-unclosed`` and write every complete record of it as ``bag``, marked incomplete."""
         from skijump.tools.bag import recover_bag
 
         kinds = {n.name: n.kind for n in self.scenario.nodes}
@@ -228,11 +265,18 @@ class Launcher:
             bag = self.out / "bag"
             if not bag.exists() or (bag / "metadata.yaml").exists():
                 continue
+            kept = self.out / "bag-unclosed"
             try:
-                n = recover_bag(bag, f"recorder {p.name} {self._describe_exit(p.returncode or 0)}; bag recovered")
-                self.say(f"recovered {n} message(s) of the bag the recorder {p.name} left open ({bag}), marked incomplete")
-            except BagError as exc:
-                self.say(f"could not recover the bag of recorder {p.name}: {exc}")
+                bag.rename(kept)
+                _, n = recover_bag(kept, f"recorder {p.name} {self._describe_exit(p.returncode or 0)}; bag recovered", bag)
+                self.say(f"recovered {n} message(s) of the bag the recorder {p.name} left open into {bag}, marked "
+                         f"incomplete (the original is kept in {kept})")  # fmt: skip
+            except (BagError, OSError) as exc:
+                if kept.exists() and not bag.exists():
+                    kept.rename(bag)  # left as it was, to be recovered later
+                why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc).split(": ")[-1].split(";")[0]
+                self.say(f"could not recover the bag of recorder {p.name} ({why}); it is left as it was in {bag}: "
+                         f"recover it elsewhere with ./skijump bag recover {bag} --out DIR")  # fmt: skip
 
     def _supervise(self) -> int:
         clock = next((p for p in self.procs if p.name == CLOCK_NAME), None)
@@ -297,6 +341,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--only", default=None, help="comma-separated subset of nodes to start here")
     p.add_argument("--network", action="store_true", help="discovery on the subnet (multicast)")
     p.add_argument("--peers", default="", help="semicolon-separated static peers (ROS_STATIC_PEERS)")
+    p.add_argument("--key", type=Path, default=None, help="run key file shared by every host (mode 0600)")
     args = p.parse_args(argv)
     try:
         if not 0 <= args.domain_id <= 232:
@@ -304,7 +349,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         scenario = load_scenario(args.scenario)
         only = [n for n in args.only.split(",") if n] if args.only else None
         peers = [x for x in args.peers.split(";") if x.strip()]
-        launcher = Launcher(args.scenario.resolve(), scenario, args.out.resolve(), args.domain_id, only, args.network, peers=peers)
+        launcher = Launcher(args.scenario.resolve(), scenario, args.out.resolve(), args.domain_id, only, args.network, peers=peers,
+                            key_file=args.key)  # fmt: skip
         return launcher.run()
     except LaunchError as exc:
         print(f"launch: error: {exc}", file=sys.stderr)
