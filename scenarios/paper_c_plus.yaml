@@ -2,7 +2,7 @@
 # A copy of paper_sea_state_4.yaml with only name, description, lso.policy and pilot.pull_delay_s changed
 # (keep the physics in step with that file). Run all four and compare: ./skijump modes.
 # The paper's example (Wang, Wang & Qu 2013, section 6.1): Varyag deck, 55 m ramp, carrier at 12.86 m/s,
-# Sea State 4. Physics sections (aircraft engineer); the lead adds sim / clock / nodes.
+# Sea State 4. Physics sections first, then the run's sim, clock and nodes.
 #
 # Calibration (in-process runner, seed 1), all on the paper's timeline (ramp entry 6.7 s, deck exit 8.2 s
 # after release, both timed at the main axles): the takeoff run is the datasheet's constant-acceleration fit
@@ -11,7 +11,7 @@
 # Exit speed ~38.5 m/s relative to the deck (DOC: Kuznetsov clearance speed 120-140 km/h). Air: calm (the
 # paper states only the carrier speed, 12.86 m/s = 25 kn, which is then the wind over deck; its Sea State 4
 # deck motion is the long-period swell of carrier_motion, which needs no local wind): exit airspeed ~51 m/s.
-# Measured figures: tests/unit/test_runner.py and the engineer's report.
+# Measured figures: tests/unit/test_runner.py.
 name: paper_c_plus
 description: >
   Table 1 mode C+: bow down at the ramp exit (state C), stick pulled 1 s after the ramp exit;
