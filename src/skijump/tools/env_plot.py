@@ -34,10 +34,21 @@ def build_environment(scenario) -> tuple[Deck, CarrierMotion, Airwake]:
     return deck, carrier, build_airwake(scenario, deck, carrier)
 
 
-def _deck_profile(deck: Deck, wl_z: float, path: Path) -> Path:
+def deck_heights(scenario, xs) -> np.ndarray:
+    """Height of the scenario's deck surface above the waterline at rest, m, at each x_S (m): S lies
+    h_cm = ``deck.cm_height_wl_m`` above the waterline and z_S points down, so the waterline is at
+    z_S = +h_cm and the deck at z_S(x) is h_cm - z_S(x) above it (nan off the deck)."""
+    from skijump.sim.steppers import build_deck
+
+    deck, h_cm = build_deck(scenario), float(scenario.deck.cm_height_wl_m)
+    return np.array([h_cm - deck.surface_z(float(x)) for x in np.atleast_1d(xs)])
+
+
+def _deck_profile(scenario, deck: Deck, path: Path) -> Path:
     fig, (ax, az) = plt.subplots(2, 1, figsize=(10, 7))
+    h_cm = float(scenario.deck.cm_height_wl_m)
     xs = np.linspace(deck.stern_x, deck.lip_x, 2001)
-    h = np.array([wl_z - deck.surface_z(x) for x in xs])  # height above the waterline
+    h = deck_heights(scenario, xs)
     for a in (ax, az):
         a.plot(xs, h, "k-", lw=2, label="deck surface")
         a.axvline(deck.ramp_entry_x, color="C0", ls=":", label="ramp entry")
@@ -45,13 +56,13 @@ def _deck_profile(deck: Deck, wl_z: float, path: Path) -> Path:
         a.grid(True, alpha=0.4)
     for i, (name, run) in enumerate(sorted(deck.positions.items(), key=lambda kv: kv[1])):
         x0 = deck.start_x(name)
-        ax.plot([x0], [wl_z - deck.surface_z(x0)], "v", color=f"C{i + 4}", ms=9, label=f"{name}: {run:.1f} m run")
-    ax.plot([0.0], [wl_z], "k+", ms=12, label="centre of motion S")
+        ax.plot([x0], deck_heights(scenario, x0), "v", color=f"C{i + 4}", ms=9, label=f"{name}: {run:.1f} m run")
+    ax.plot([0.0], [h_cm], "k+", ms=12, label="centre of motion S")
     ax.set_title(f"Flight deck, ramp {deck.profile.length:.1f} m (horizontal), exit {math.degrees(deck.exit_angle):.1f} deg, "
-                 f"lip {wl_z - deck.lip_z:.2f} m above the waterline")
+                 f"lip {h_cm - deck.lip_z:.2f} m above the waterline")
     ax.set_xlabel("x_S (m, bow positive)")
     ax.set_ylabel("height above waterline (m)")
-    ax.set_ylim(min(wl_z - 2.0, -2.0), wl_z - deck.lip_z + 6.0)
+    ax.set_ylim(min(h_cm - 2.0, -2.0), h_cm - deck.lip_z + 6.0)
     ax.legend(fontsize=8, loc="upper left")
     zx = np.linspace(deck.ramp_entry_x - 10.0, deck.lip_x, 400)
     az.set_xlim(zx[0], deck.lip_x + 5.0)
@@ -134,9 +145,8 @@ def plot_environment(scenario, out_dir: Path, duration_s: float = 120.0) -> list
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     deck, carrier, airwake = build_environment(scenario)
-    wl_z = -scenario.deck.cm_height_wl_m  # z_S of the waterline at rest
     return [
-        _deck_profile(deck, wl_z, out_dir / "env_deck_profile.png"),
+        _deck_profile(scenario, deck, out_dir / "env_deck_profile.png"),
         _deck_motion(carrier, duration_s, out_dir / "env_deck_motion.png"),
         _airwake(deck, carrier, airwake, duration_s, out_dir / "env_airwake.png"),
     ]
