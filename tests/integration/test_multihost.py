@@ -60,6 +60,7 @@ def netns_env() -> dict[str, str]:
     return env
 
 
+@pytest.mark.skipif(netns.nft_available() is not None, reason=str(netns.nft_available()))
 def test_physics_run_over_three_hosts_equals_the_single_host_run_with_and_without_loss(
     net: TestNet, tmp_path: Path, domain_id: int
 ) -> None:
@@ -100,6 +101,7 @@ def test_physics_run_over_three_hosts_equals_the_single_host_run_with_and_withou
           f"({dropped} of {seen} datagrams dropped)")  # fmt: skip
 
 
+@pytest.mark.skipif(netns.nft_available() is not None, reason=str(netns.nft_available()))
 def test_lossy_links_slow_the_lockstep_down_and_change_nothing(net: TestNet, tmp_path: Path, domain_id: int) -> None:
     """Probes (no model compute): the wall time is the lockstep's round trips over the links."""
     scenario = write_scenario(tmp_path / "s.yaml", probe_scenario(2, end_time_s=4.0))
