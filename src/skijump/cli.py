@@ -64,7 +64,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 SUMMARY_PREVIEW = ("release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "exit_speed_deck_mps",
-                   "exit_airspeed_mps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m")  # fmt: skip
+                   "exit_airspeed_mps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m")
 
 
 def _fmt(v: object) -> str:

@@ -129,7 +129,7 @@ class TestNet:
         """Start ``cmd`` on host i (its own process group, killed by :meth:`close`)."""
         proc = subprocess.Popen(
             ["ip", "netns", "exec", self.hosts[i - 1], *cmd], env=env, text=True, start_new_session=True, **kw,  # type: ignore[call-overload]
-        )  # fmt: skip
+        )
         self.procs.append(proc)
         return proc
 
@@ -154,12 +154,12 @@ class TestNet:
             f"add rule bridge loss links udp dport {lo}-{hi} numgen random mod 100 < {percent} counter drop\n"
         )
         subprocess.run(["ip", "netns", "exec", self.switch, "nft", "-f", "-"], input=rules, text=True, check=True,
-                       capture_output=True, timeout=10)  # fmt: skip
+                       capture_output=True, timeout=10)
 
     def loss_counters(self) -> tuple[int, int]:
         """(datagrams seen, datagrams dropped) by the loss rules."""
         res = subprocess.run(["ip", "netns", "exec", self.switch, "nft", "list", "chain", "bridge", "loss", "links"],
-                             capture_output=True, text=True, check=True, timeout=10)  # fmt: skip
+                             capture_output=True, text=True, check=True, timeout=10)
         counts = [int(p) for p in re.findall(r"counter packets (\d+)", res.stdout)]
         return counts[0], counts[1]
 
@@ -206,7 +206,7 @@ def paper_doc(end_time_s: float, **clock: object) -> dict:
 
 
 def launcher_cmd(scenario: Path, out: Path, domain_id: int, only: Sequence[str] | None = None,
-                 network: bool = False, peers: Sequence[str] = ()) -> list[str]:  # fmt: skip
+                 network: bool = False, peers: Sequence[str] = ()) -> list[str]:
     """The launcher alone (``./skijump run`` minus its analysis step) for a subset of nodes."""
     cmd = [sys.executable, "-m", "skijump.tools.launcher", str(scenario), "--out", str(out), "--domain-id", str(domain_id)]
     if only:

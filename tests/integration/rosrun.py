@@ -41,7 +41,7 @@ def skijump(args: list[str], domain_id: int, timeout: float = 120.0) -> subproce
     return subprocess.run(
         [sys.executable, "-m", "skijump.cli", *args],
         env=env_for(domain_id), capture_output=True, text=True, timeout=timeout,
-    )  # fmt: skip
+    )
 
 
 def node(module: str, scenario: Path, name: str, domain_id: int, out: Path | None = None) -> subprocess.Popen[str]:

@@ -100,7 +100,7 @@ def start_run(scenario: Path, out: Path, domain_id: int) -> tuple[subprocess.Pop
     # the launcher alone (./skijump run without its analysis step): every node its own process
     proc = subprocess.Popen([sys.executable, "-m", "skijump.tools.launcher", str(scenario), "--out", str(out),
                              "--domain-id", str(domain_id)], env=env_for(domain_id), stdout=log.open("w"),
-                            stderr=subprocess.STDOUT)  # fmt: skip
+                            stderr=subprocess.STDOUT)
     return proc, log
 
 
@@ -161,7 +161,7 @@ def test_launch_from_the_lso_console_releases_the_holdback(tmp_path: Path, domai
     proc, log = start_run(path, tmp_path / "run", domain_id)
     terminal.wait("the run with the LSO node listening, the aircraft ready, t_sim >= 1 s",
                   lambda s: "LSO node listening" in s and "ready YES" in s and "LSO MODEL advice" in s and sim_t(s) >= 1.0,
-                  proc)  # fmt: skip
+                  proc)
     terminal.keys("h")  # a person first confirms HOLD...
     terminal.wait("HOLD sent", lambda s: "SENT      HOLD" in s, proc)
     time.sleep(0.5)
@@ -234,7 +234,7 @@ def replay_pitch(scenario, pilots: list, commands: list) -> list[float]:
 
     pitch: list[float] = []
     steppers = (CarrierStepper(scenario), AirwakeStepper(scenario), Recorded(pilots, False), Recorded(commands, True),
-                AircraftStepper(scenario))  # fmt: skip
+                AircraftStepper(scenario))
     schedule(dt, len(pilots), lambda k, out: pitch.append(float(out.aircraft.euler_I[1])), steppers)
     return pitch
 
@@ -243,7 +243,7 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     path = scenario_file(tmp_path, "human_pilot", 5.0)
     terminal.start(console("pilot", domain_id, "--dead-zone", "0.1", "--axis-pitch", "1"), env_for(domain_id))
     joy = subprocess.Popen([sys.executable, "-c", JOY_DRIVER, "0.0", "0.73"], env=env_for(domain_id), text=True,
-                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
+                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     proc, log = start_run(path, tmp_path / "run", domain_id)
     started = "the run with the pilot node listening, the pre-pull stick in use, t_sim >= 1 s"
     terminal.wait(started, lambda s: "pilot node listening" in s and "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
@@ -289,7 +289,7 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     # within a second (elevator moment against the struts); without the input the difference is exactly 0.
     no_key = replay_pitch(scenario, [dataclass_replace(p, stick_pitch=stick[0]) for p in pilots[: k_joy + 1]], commands)
     no_joy = replay_pitch(scenario, [p if k < k_joy else dataclass_replace(p, stick_pitch=stick[k_joy - 1])
-                                     for k, p in enumerate(pilots)], commands)  # fmt: skip
+                                     for k, p in enumerate(pilots)], commands)
     d_key = [math.degrees(a - b) for a, b in zip(recorded, no_key, strict=False)]  # steps 0..k_joy + 1
     d_joy = [math.degrees(a - b) for a, b in zip(recorded, no_joy, strict=True)]
     # causal: no effect before the input (the state of step k + 1 is the first the input of step k moves)

@@ -47,7 +47,7 @@ class Run:
     def __init__(self, scenario: Path, out: Path, domain_id: int) -> None:
         self.out = out
         self.proc = subprocess.Popen(launcher_cmd(scenario, out, domain_id), env=env_for(domain_id), text=True,
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)  # fmt: skip
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
         self.lines: list[str] = []
         self.err = ""
         self._t = threading.Thread(target=self._pump, daemon=True)
@@ -234,7 +234,7 @@ def test_a_new_run_after_a_crash_is_not_affected_by_its_leftovers(tmp_path: Path
 
     short = write_scenario(tmp_path / "short.yaml", paper_doc(2.0, timeout_s=TIMEOUT_S))
     res = subprocess.run(launcher_cmd(short, tmp_path / "again", domain_id), env=env_for(domain_id),
-                         capture_output=True, text=True, timeout=150)  # fmt: skip
+                         capture_output=True, text=True, timeout=150)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr
     bag = open_bag(tmp_path / "again" / "bag")
     assert bag.complete and bag_messages(bag.path) == reference

@@ -23,7 +23,7 @@ def test_two_runs_on_different_domains_never_cross_talk(tmp_path: Path, domain_i
         sc = write_scenario(tmp_path / f"s{dom}.yaml", probe_scenario(2, end_time_s=end, mode="paced", rate=1.0))
         out = tmp_path / f"d{dom}"
         runs[dom] = (end, out, subprocess.Popen(launcher_cmd(sc, out, dom), env=env_for(dom), text=True,
-                                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT))  # fmt: skip
+                                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT))
     texts = {}
     for dom, (_, _, proc) in runs.items():
         texts[dom], _ = proc.communicate(timeout=120)
@@ -64,9 +64,9 @@ def test_without_network_a_node_on_another_host_is_never_discovered(tmp_path: Pa
         # (the same hosts do reach each other with --network or static peers: test_multihost.py)
         t0 = time.monotonic()
         a = net.popen(1, launcher_cmd(scenario, tmp_path / "h1", domain_id, ["clock", "probe_1"]), env_for(domain_id),
-                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT)  # fmt: skip
+                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
         b = net.popen(2, launcher_cmd(scenario, tmp_path / "h2", domain_id, ["probe_2"]), env_for(domain_id),
-                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT)  # fmt: skip
+                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
         ta, _ = a.communicate(timeout=90)
         tb, _ = b.communicate(timeout=90)
         assert "discovery on the local host" in ta

@@ -45,7 +45,7 @@ def test_launcher_names_a_killed_node(tmp_path: Path, domain_id: int) -> None:
     proc = subprocess.Popen(
         ["python", "-m", "skijump.cli", "run", str(scenario), "--out", str(out), "--domain-id", str(domain_id)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-    )  # fmt: skip
+    )
     deadline = time.monotonic() + 60
     while len(probe_log(out, "probe_2")) < 50:  # the run is under way
         assert time.monotonic() < deadline, "the run did not start"

@@ -36,7 +36,7 @@ def net() -> TestNet:
 
 
 def run_on_hosts(net: TestNet, scenario: Path, out: Path, domain_id: int, layout: dict, network: bool = True,
-                 peers: dict | None = None) -> dict[int, str]:  # fmt: skip
+                 peers: dict | None = None) -> dict[int, str]:
     """Start each host's launcher on its subset, wait for all; returns each host's output."""
     procs = {}
     for host, names in layout.items():
@@ -98,7 +98,7 @@ def test_physics_run_over_three_hosts_equals_the_single_host_run_with_and_withou
     wall_lossy = wall_of_run(texts[1])
     # (the slowdown itself is measured on the probe run below: here the models' compute dominates)
     print(f"\nthree hosts, {len(reference)} messages: wall {wall_clean:.2f} s clean, {wall_lossy:.2f} s with 5 % loss "
-          f"({dropped} of {seen} datagrams dropped)")  # fmt: skip
+          f"({dropped} of {seen} datagrams dropped)")
 
 
 @pytest.mark.skipif(netns.nft_available() is not None, reason=str(netns.nft_available()))
@@ -113,7 +113,7 @@ def test_lossy_links_slow_the_lockstep_down_and_change_nothing(net: TestNet, tmp
         texts = run_on_hosts(net, scenario, tmp_path / f"loss{loss}", domain_id, layout)
         walls[loss] = wall_of_run(texts[1])
         logs[loss] = [[(e["step"], e["t_ns"], e["final"]) for e in probe_log(tmp_path / f"loss{loss}" / "h2", n)]
-                      for n in ("probe_1", "probe_2")]  # fmt: skip
+                      for n in ("probe_1", "probe_2")]
     seen, dropped = net.loss_counters()
     assert dropped > 0.02 * seen, (seen, dropped)
     assert logs[5] == logs[0] and [s for s, _, _ in logs[0][0]] == list(range(401))  # every step, once, in order
@@ -122,7 +122,7 @@ def test_lossy_links_slow_the_lockstep_down_and_change_nothing(net: TestNet, tmp
     # path, ~1 step in 5 stalls 10-20 ms, several times the clean step (~1-2 ms).
     assert walls[5] > walls[0], walls
     print(f"\nprobes over a link, 400 steps: wall {walls[0]:.2f} s clean, {walls[5]:.2f} s with 5 % loss "
-          f"(x{walls[5] / walls[0]:.1f}; {dropped} of {seen} datagrams dropped)")  # fmt: skip
+          f"(x{walls[5] / walls[0]:.1f}; {dropped} of {seen} datagrams dropped)")
 
 
 def run_in_process_bag(doc: dict, path: Path) -> Path:

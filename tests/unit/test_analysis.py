@@ -35,7 +35,7 @@ ROOT = Path(__file__).resolve().parents[2]
 REQUIRED = ("run", "release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "exit_speed_deck_mps",
             "exit_airspeed_mps", "exit_pitch_deg", "exit_flight_path_deg", "exit_deck_pitch_deg",
             "exit_deck_pitch_rate_dps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m",
-            "max_stroke_nose_m", "max_stroke_main_m", "max_load_nose_kN", "max_load_main_kN")  # fmt: skip
+            "max_stroke_nose_m", "max_stroke_main_m", "max_load_nose_kN", "max_load_main_kN")
 
 
 @pytest.fixture(scope="module")
@@ -171,10 +171,10 @@ def test_figures_are_written(run):
     per_run = sorted(p.name for p in (out / "figures" / "first").glob("*.png"))
     assert per_run == ["fig05_carrier_pitch.png", "fig06_carrier_roll.png", "fig07_trajectory.png",
                        "fig08_velocity.png", "fig09_aoa.png", "fig10_pitch.png", "fig11_flight_path.png",
-                       "fig12_gear_strokes.png", "fig13_tyre_compressions.png"]  # fmt: skip
+                       "fig12_gear_strokes.png", "fig13_tyre_compressions.png"]
     compare = sorted(p.name for p in (out / "figures" / "compare").glob("*.png"))
     assert compare == ["fig14_trajectories.png", "fig15_airspeeds.png", "fig16_aoa.png", "fig17_pitch.png",
-                       "fig18_flight_path.png"]  # fmt: skip
+                       "fig18_flight_path.png"]
     for p in [
         *(out / "figures" / "first").glob("*.png"),
         *(out / "figures" / "compare").glob("*.png"),

@@ -105,7 +105,7 @@ def _holdback(t: float, ready: bool = True) -> AircraftState:
     z = np.zeros(3)
     return AircraftState(t=t, phase="holdback", position_S=np.array([-100.0, 0.0, -20.0]), velocity_S=z, euler_S=z,
                          position_I=z, velocity_I=z, euler_I=z, omega_B=z, airspeed=22.6, alpha=0.0, beta=0.0,
-                         flight_path=0.0, load_factor=1.0, height_above_deck=0.0, height_above_sea=20.0, ready=ready)  # fmt: skip
+                         flight_path=0.0, load_factor=1.0, height_above_deck=0.0, height_above_sea=20.0, ready=ready)
 
 
 def test_advisory_lso_keeps_advising_after_its_first_go(paper) -> None:
@@ -155,7 +155,7 @@ def test_joy_axes_follow_the_ros_convention_forward_is_nose_down() -> None:
     assert m.apply([0.0, 1.0, 1.0]) == (-1.0, -0.0, 1.0)
     assert m.apply([1.0, -0.5, -1.0]) == (0.5, -1.0, 0.0)
     inv = JoyMapping(axis_pitch=1, axis_roll=0, axis_throttle=2, invert_pitch=True, invert_roll=True,
-                     invert_throttle=True, dead_zone=0.0)  # fmt: skip
+                     invert_throttle=True, dead_zone=0.0)
     assert inv.apply([1.0, 1.0, 1.0]) == (1.0, 1.0, 0.0)
     assert JoyMapping(axis_pitch=4).apply([0.0, 0.5]) == (None, -0.0, None)  # axes the message lacks
 

@@ -68,7 +68,7 @@ junk = st.recursive(
     | st.text(max_size=20),
     lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8) | st.integers(), inner, max_size=4),
     max_leaves=8,
-)  # fmt: skip
+)
 
 
 def _paths(doc: Any, prefix: tuple = ()) -> list[tuple]:

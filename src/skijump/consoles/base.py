@@ -42,7 +42,7 @@ def clock_line(status: Any, t_sim: float | None) -> str:
     if status is None:
         return f"clock: (no status yet)   {t}"
     return (f"clock: {CLOCK_STATES.get(status.state, status.state)}  step {status.step}  {t}  "
-            f"real-time factor {status.real_time_factor:.2f}  {status.message}").rstrip()  # fmt: skip
+            f"real-time factor {status.real_time_factor:.2f}  {status.message}").rstrip()
 
 
 def cm_height(scenario_path: Any) -> float:
@@ -62,7 +62,7 @@ def deck_line(deck: Any, h_cm: float) -> str:
     if deck is None:
         return "DECK      (no deck state yet)"
     return (f"DECK      pitch {deg(deck.euler.y):+6.2f} deg   roll {deg(deck.euler.x):+6.2f} deg   "
-            f"heave {-deck.position.z - h_cm:+6.2f} m   heave rate {-deck.velocity.z:+5.2f} m/s")  # fmt: skip
+            f"heave {-deck.position.z - h_cm:+6.2f} m   heave rate {-deck.velocity.z:+5.2f} m/s")
 
 
 def link_line(what: str, publisher: Any) -> str:

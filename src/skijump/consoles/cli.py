@@ -30,31 +30,31 @@ def add_console_arguments(parser: argparse.ArgumentParser) -> None:
         "/joy from any joystick driver); shows airspeed, angle of attack, pitch, flight path, height above the sea, "
         "phase and deck motion live. Keys: Up/w stick forward (nose down), Down/s aft (nose up), Left/a Right/d roll, "
         "+/- throttle, c centre, q quit. Joystick axes follow the ROS convention (stick forward and left positive).",
-    )  # fmt: skip
+    )
     lso = sub.add_parser(
         "lso", help="LSO console: deck, LSO advice, LAUNCH/HOLD/ABORT for a scenario with lso source: human",
         description="LSO console. Shows the deck's pitch, roll and heave, the LSO model's prediction and advice and "
         "the aircraft's ready status; keys l LAUNCH, h HOLD, a ABORT, q quit (published on /lso/console). The run "
         "holds the aircraft until LAUNCH; a LAUNCH used stays in force; ABORT keeps it restrained for the run.",
-    )  # fmt: skip
+    )
     for p in (pilot, lso):
         p.add_argument("--domain-id", type=domain_id, default=None,
-                       help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")  # fmt: skip
+                       help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")
         p.add_argument("--scenario", type=Path, default=None, metavar="FILE",
-                       help="the run's scenario, for the carrier's height at rest (heave); default: the deck data's")  # fmt: skip
+                       help="the run's scenario, for the carrier's height at rest (heave); default: the deck data's")
     pilot.add_argument("--axis-pitch", type=int, default=1, metavar="I", help="Joy axis for stick pitch (default 1)")
     pilot.add_argument("--axis-roll", type=int, default=0, metavar="I", help="Joy axis for stick roll (default 0)")
     pilot.add_argument("--axis-throttle", type=int, default=-1, metavar="I",
-                       help="Joy axis for the throttle, -1..1 -> 0..1 (default -1: none, keyboard throttle)")  # fmt: skip
+                       help="Joy axis for the throttle, -1..1 -> 0..1 (default -1: none, keyboard throttle)")
     pilot.add_argument("--invert-pitch", action="store_true", help="stick forward gives nose up (flip the pitch axis)")
     pilot.add_argument("--invert-roll", action="store_true", help="flip the roll axis")
     pilot.add_argument("--invert-throttle", action="store_true", help="flip the throttle axis")
     pilot.add_argument("--dead-zone", type=_fraction(0.0, 1.0, True), default=0.1, metavar="D",
-                       help="Joy dead zone in [0, 1): |axis| <= D reads 0, the rest rescaled (default 0.1)")  # fmt: skip
+                       help="Joy dead zone in [0, 1): |axis| <= D reads 0, the rest rescaled (default 0.1)")
     pilot.add_argument("--stick-step", type=_fraction(0.0, 1.0, False), default=0.1, metavar="S",
-                       help="stick change per key press (default 0.1)")  # fmt: skip
+                       help="stick change per key press (default 0.1)")
     pilot.add_argument("--throttle-step", type=_fraction(0.0, 1.0, False), default=0.05, metavar="S",
-                       help="throttle change per key press (default 0.05)")  # fmt: skip
+                       help="throttle change per key press (default 0.05)")
 
 
 def cmd_console(args: argparse.Namespace) -> int:

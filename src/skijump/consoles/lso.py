@@ -47,7 +47,7 @@ class LsoConsole(Console):
         self.LaunchCommand = LaunchCommand
         self.keys = {ord("l"): LaunchCommand.ACTION_LAUNCH, ord("L"): LaunchCommand.ACTION_LAUNCH,
                      ord("h"): LaunchCommand.ACTION_HOLD, ord("H"): LaunchCommand.ACTION_HOLD,
-                     ord("a"): LaunchCommand.ACTION_ABORT, ord("A"): LaunchCommand.ACTION_ABORT}  # fmt: skip
+                     ord("a"): LaunchCommand.ACTION_ABORT, ord("A"): LaunchCommand.ACTION_ABORT}
         self.deck = self.lso = self.aircraft = self.command = self.status = None
         self.sent: list[str] = []
         self.pub = node.create_publisher(LaunchCommand, topics.LSO_CONSOLE, topics.COMMAND_QOS)
@@ -70,7 +70,7 @@ class LsoConsole(Console):
         action = self.keys.get(key)
         if action is not None:
             msg = self.LaunchCommand(step=0, action=action, source=self.LaunchCommand.SOURCE_HUMAN, reason="LSO console",
-                                     received=wall_msg(now_ns()))  # fmt: skip
+                                     received=wall_msg(now_ns()))
             msg.header.frame_id = "carrier"
             if self.deck is not None:
                 msg.header.stamp = self.deck.header.stamp  # the sim time the person was looking at
@@ -84,7 +84,7 @@ class LsoConsole(Console):
         a, s, c = self.aircraft, self.lso, self.command
         out = [f"skijump LSO console   ROS domain {self.args.domain_id}",
                clock_line(self.status, None if self.deck is None else sim_time(self.deck)),
-               link_line("LSO node", self.pub), "", deck_line(self.deck, self.h_cm)]  # fmt: skip
+               link_line("LSO node", self.pub), "", deck_line(self.deck, self.h_cm)]
         if s is None:
             out.append("LSO MODEL (no LSO status yet)")
         else:
@@ -95,11 +95,11 @@ class LsoConsole(Console):
                 f"pitch rate {_f(deg(s.predicted_deck_pitch_rate), '+6.2f')} deg/s, "
                 f"heave rate {_f(s.predicted_heave_rate, '+5.2f')} m/s",
                 f"  wind over deck {s.wind_over_deck:5.1f} m/s",
-            ]  # fmt: skip
+            ]
             if math.isfinite(s.realized_exit_time):
                 out.append(f"  realized exit at t_sim {s.realized_exit_time:7.2f} s: "
                            f"deck pitch {deg(s.realized_deck_pitch):+6.2f} deg, "
-                           f"pitch rate {deg(s.realized_deck_pitch_rate):+6.2f} deg/s")  # fmt: skip
+                           f"pitch rate {deg(s.realized_deck_pitch_rate):+6.2f} deg/s")
         if a is None:
             out.append("AIRCRAFT  (no aircraft state yet)")
         else:

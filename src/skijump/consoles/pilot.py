@@ -39,9 +39,9 @@ KEYS = {
     ord("+"): "throttle_up", ord("="): "throttle_up",
     ord("-"): "throttle_down", ord("_"): "throttle_down",
     ord("c"): "centre",
-}  # fmt: skip
+}
 HELP = ("keys: Up/w stick forward (nose down)  Down/s stick aft (nose up)  Left/a Right/d roll  "
-        "+/- throttle  c centre  q quit")  # fmt: skip
+        "+/- throttle  c centre  q quit")
 
 
 class PilotConsole(Console):
@@ -58,7 +58,7 @@ class PilotConsole(Console):
         self.PilotInput = PilotInput
         self.mapping = JoyMapping(axis_pitch=args.axis_pitch, axis_roll=args.axis_roll, axis_throttle=args.axis_throttle,
                                   invert_pitch=args.invert_pitch, invert_roll=args.invert_roll,
-                                  invert_throttle=args.invert_throttle, dead_zone=args.dead_zone)  # fmt: skip
+                                  invert_throttle=args.invert_throttle, dead_zone=args.dead_zone)
         self.stick = ConsoleStick(args.stick_step, args.throttle_step)
         self.aircraft = self.deck = self.in_use = self.status = self.event = None
         self.joy_count = 0
@@ -93,7 +93,7 @@ class PilotConsole(Console):
         """Send the console's controls (called with the lock held)."""
         p, r, th = self.stick.controls()
         msg = self.PilotInput(step=0, stick_pitch=p, stick_roll=r, throttle=th, source=self.PilotInput.SOURCE_HUMAN,
-                              received=wall_msg(now_ns()))  # fmt: skip
+                              received=wall_msg(now_ns()))
         msg.header.frame_id = "body"
         if self.aircraft is not None:
             msg.header.stamp = self.aircraft.header.stamp  # the sim time the person was looking at
@@ -114,7 +114,7 @@ class PilotConsole(Console):
         a, u = self.aircraft, self.in_use
         out = [f"skijump pilot console   ROS domain {self.args.domain_id}",
                clock_line(self.status, None if a is None else sim_time(a)),
-               link_line("pilot node", self.pub) + f"   /joy messages: {self.joy_count}", ""]  # fmt: skip
+               link_line("pilot node", self.pub) + f"   /joy messages: {self.joy_count}", ""]
         if a is None:
             out.append("AIRCRAFT  (no aircraft state yet)")
         else:
@@ -124,7 +124,7 @@ class PilotConsole(Console):
                 f"  airspeed         {a.airspeed:7.1f} m/s    angle of attack {deg(a.alpha):+6.2f} deg",
                 f"  pitch            {deg(a.euler_inertial.y):+7.2f} deg    flight path     {deg(a.flight_path):+6.2f} deg",
                 f"  height above sea {a.height_above_sea:7.2f} m      load factor     {a.load_factor:6.2f}",
-            ]  # fmt: skip
+            ]
         out.append(deck_line(self.deck, self.h_cm))
         out.append("")
         p, r, th = self.stick.controls()

@@ -1,6 +1,6 @@
 title: Carrier airwake (MIL-F-8785C 3.7.4 / MIL-HDBK-1797 form), natural wind and bow up-gust
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 5 (everything from the spec there is REC)
+  datasheet: docs/physics-datasheet.md section 5 (everything from the spec there is REC)
   milf8785c: >-
     MIL-F-8785C (1980) section 3.7.4 "carrier landing disturbance model"; primary text not available
     here (copies: https://tr.scribd.com/document/56445702/MIL-F-8785C-028392); rationale in AFWAL-TR-81-3109

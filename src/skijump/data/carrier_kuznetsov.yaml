@@ -1,6 +1,6 @@
 title: Kuznetsov / Varyag (Liaoning) class hull data for the closed-form ship response (Jensen et al. 2004)
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md (sections 3 and 4)
+  datasheet: docs/physics-datasheet.md (sections 3 and 4)
   aviationvector: https://aviationvector.com/admiral-kuznetsov-russian-aircraft-carrier/
   jensen: J. J. Jensen, A. E. Mansour, A. S. Olsen, Ocean Engineering 31 (2004) 61-85
 notes: >

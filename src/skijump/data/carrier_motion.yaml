@@ -1,7 +1,7 @@
 title: Default carrier motion - the paper's example (Varyag, 12.86 m/s, Sea State 4)
 sources:
   paper: Wang, Wang & Qu, Chinese Journal of Aeronautics 26(1) 2013, section 6.1
-  datasheet: /work/shared/reference/physics-datasheet.md section 4 (Bales table, ITTC spectrum, closed-form RAOs)
+  datasheet: docs/physics-datasheet.md section 4 (Bales table, ITTC spectrum, closed-form RAOs)
 notes: >
   A 270 m hull barely responds to the Bales SS4 modal wave (Tp 8.8 s, lambda ~120 m): heave 0.03 m,
   pitch 0.05 deg significant. Realistic SS4 deck motion comes from the long-period part of the SS4

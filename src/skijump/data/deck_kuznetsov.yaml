@@ -1,6 +1,6 @@
 title: Flight deck and ski-jump ramp of the Kuznetsov / Varyag (Liaoning) class, in the carrier frame S
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md (section 3), which cites the primary sources below
+  datasheet: docs/physics-datasheet.md (section 3), which cites the primary sources below
   globalsecurity: https://www.globalsecurity.org/military/world/russia/1143_5-design.htm
   aviationvector: https://aviationvector.com/admiral-kuznetsov-russian-aircraft-carrier/
   dcs: Quaggles/dcs-lua-datamine:_G/db/Units/Ships/Ship/KUZNECOW.lua (DeckLevel, RunWays)

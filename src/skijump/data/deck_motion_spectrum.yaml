@@ -1,6 +1,6 @@
 title: Directly configured deck-motion spectrum (carrier.model = spectrum), second-order shape per dof
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 4
+  datasheet: docs/physics-datasheet.md section 4
 notes: >
   Values describe the "moderate sea" deck motion of the carrier-landing literature (pitch 0.5-1 deg,
   heave ~1 m, roll 2-3 deg) [REC, datasheet section 4], with the pitch/heave frequency of the

@@ -1,6 +1,6 @@
 title: Aerodynamic coefficients of the Su-33-class aircraft - pitching moment, damping and stabilator from the F-14A (22 deg sweep, low speed), lift and drag from the Su-33 (DCS)
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 1.3 (and 1.1 for the Su-33 increments)
+  datasheet: docs/physics-datasheet.md section 1.3 (and 1.1 for the Su-33 increments)
   f14: "FGMEMBERS/f-14b:f-14b.xml (R. Harrison), aero from AFWAL-TR-80-3141 Parts I & III; beta = 0 column"
   dcs: "Quaggles/dcs-lua-datamine:_G/db/Units/Planes/Plane/Su-33.lua (cx_gear, cx_flap, cy_flap)"
 notes: >

@@ -1,6 +1,6 @@
 title: Ground-effect factors on lift and induced drag against wing height over span
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 6
+  datasheet: docs/physics-datasheet.md section 6
   f16: "JSBSim-Team/jsbsim:aircraft/f16/f16.xml kCLge (fighter lift factor)"
   b737: "JSBSim-Team/jsbsim:aircraft/737/737.xml kCDge (equals Wieselsberger 1 - sigma, verified EST in the datasheet)"
 notes: >

@@ -1,6 +1,6 @@
 title: Su-33-class carrier fighter (airframe, mass properties, controls, holdback, integration step)
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 1.1
+  datasheet: docs/physics-datasheet.md section 1.1
   dcs: "Quaggles/dcs-lua-datamine:_G/db/Units/Planes/Plane/Su-33.lua"
   fgfs: "xcvb85/Su-27:Systems/jsb-aerodynamics.xml (mean chord)"
 notes: >

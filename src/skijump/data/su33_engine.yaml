@@ -1,6 +1,6 @@
 title: Su-33 engines (two AL-31F3 class), total thrust against Mach, sea level
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 1.1
+  datasheet: docs/physics-datasheet.md section 1.1
   dcs: "Quaggles/dcs-lua-datamine:_G/db/Units/Planes/Plane/Su-33.lua (engine table, nozzle position)"
 notes: >
   Thrust line parallel to x_B through the nozzle point, 0.257 m below the DCS reference point (taken as

@@ -1,6 +1,6 @@
 title: Su-33-class main gear leg (each of two; right at +y, left at -y)
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md sections 1.1 and 2
+  datasheet: docs/physics-datasheet.md sections 1.1 and 2
   dcs: "Quaggles/dcs-lua-datamine:_G/db/Units/Planes/Plane/Su-33.lua (gear position, wheel diameter)"
   naca1154: "Milwitzky & Cook, NACA Report 1154 (strut force model)"
 notes: >

@@ -1,6 +1,6 @@
 title: Su-33-class nose gear leg (twin wheel, lumped)
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md sections 1.1 and 2
+  datasheet: docs/physics-datasheet.md sections 1.1 and 2
   dcs: "Quaggles/dcs-lua-datamine:_G/db/Units/Planes/Plane/Su-33.lua (gear position, wheel diameter)"
 notes: >
   DCS nose gear (5.346, -2.16, 0) in DCS axes -> axle at full extension (5.346, 0, 2.16) in B (EST

@@ -1,6 +1,6 @@
 title: Optional swell added to the wind sea (carrier.swell), off by default
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 4 (long-period tail/swell drives the deck motion)
+  datasheet: docs/physics-datasheet.md section 4 (long-period tail/swell drives the deck motion)
   jonswap_swell: "Goda, Random Seas and Design of Maritime Structures (2000): swell gamma about 3-7 [REC]"
 enabled: false
 hs_m: {value: 1.0, unit: m, source: "illustrative moderate swell", tag: EST}

@@ -59,7 +59,7 @@ class AircraftNode(LockstepNode):
         _, _, events = self.stepper.step(
             t, self.scenario.sim.dt_s, carrier_from_msg(inputs["deck"], t), wind_from_msg(inputs["wind"], t),
             pilot_from_msg(inputs["pilot"], t), command_from_msg(inputs["command"], t),
-        )  # fmt: skip
+        )
         if self.stepper.ended:  # a wheel reached the sea: the next step is the last (as in the schedule)
             self.end_requested = True
         if self.stepper.ended or step + 1 == self.final_step:

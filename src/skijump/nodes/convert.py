@@ -43,7 +43,7 @@ from skijump.sim.lockstep import NS_PER_S
 
 SOURCES = ("automatic", "human")
 WIND_FIELDS = {"natural": "natural", "free_air": "free_air", "steady": "steady", "periodic": "periodic",
-               "random": "random_wake", "bow_gust": "bow_gust"}  # fmt: skip
+               "random": "random_wake", "bow_gust": "bow_gust"}
 
 
 def time_msg(ns: int) -> Time:
@@ -82,7 +82,7 @@ def _header(msg, t: float, frame: str) -> None:
 def carrier_to_msg(c: CarrierState, step: int) -> DeckState:
     m = DeckState(step=step, position=_p(c.position_I), velocity=_v(c.velocity_I), acceleration=_v(c.acceleration_I),
                   orientation=_quat(c.R_IS), euler=_v(c.euler), euler_rate=_v(c.euler_rate),
-                  angular_velocity=_v(c.omega_S), angular_acceleration=_v(c.omega_dot_S))  # fmt: skip
+                  angular_velocity=_v(c.omega_S), angular_acceleration=_v(c.omega_dot_S))
     _header(m, c.t, "world")
     return m
 
@@ -91,7 +91,7 @@ def carrier_from_msg(m: DeckState, t: float) -> CarrierState:
     e = _a(m.euler)
     return CarrierState(t=t, position_I=_a(m.position), velocity_I=_a(m.velocity), acceleration_I=_a(m.acceleration),
                         euler=e, euler_rate=_a(m.euler_rate), omega_S=_a(m.angular_velocity),
-                        omega_dot_S=_a(m.angular_acceleration), R_IS=euler_to_matrix(e[0], e[1], e[2]))  # fmt: skip
+                        omega_dot_S=_a(m.angular_acceleration), R_IS=euler_to_matrix(e[0], e[1], e[2]))
 
 
 # -- wind -------------------------------------------------------------------------------------------
@@ -117,7 +117,7 @@ def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> Aircra
                          airspeed=float(a.airspeed), alpha=float(a.alpha), beta=float(a.beta),
                          flight_path=float(a.flight_path), load_factor=float(a.load_factor),
                          height_above_deck=float(a.height_above_deck), height_above_sea=float(a.height_above_sea),
-                         ready=bool(a.ready))  # fmt: skip
+                         ready=bool(a.ready))
     _header(m, a.t, "carrier")
     return m
 
@@ -128,14 +128,14 @@ def aircraft_from_msg(m: AircraftStateMsg, t: float) -> AircraftState:
                          velocity_I=_a(m.velocity_inertial), euler_I=_a(m.euler_inertial), omega_B=_a(m.angular_velocity),
                          airspeed=m.airspeed, alpha=m.alpha, beta=m.beta, flight_path=m.flight_path,
                          load_factor=m.load_factor, height_above_deck=m.height_above_deck,
-                         height_above_sea=m.height_above_sea, ready=m.ready)  # fmt: skip
+                         height_above_sea=m.height_above_sea, ready=m.ready)
 
 
 def gear_to_msg(g: GearState, step: int) -> GearStateMsg:
     legs = [GearLegMsg(name=n, stroke=float(L.stroke), stroke_rate=float(L.stroke_rate),
                        tyre_deflection=float(L.tyre_deflection), normal_force=float(L.normal_force),
                        friction_force=float(L.friction_force), strut_force=float(L.strut_force), contact=bool(L.contact))
-            for n, L in zip(GEAR_NAMES, g.legs, strict=True)]  # fmt: skip
+            for n, L in zip(GEAR_NAMES, g.legs, strict=True)]
     m = GearStateMsg(step=step, legs=legs)
     _header(m, g.t, "body")
     return m
@@ -143,7 +143,7 @@ def gear_to_msg(g: GearState, step: int) -> GearStateMsg:
 
 def gear_from_msg(m: GearStateMsg, t: float) -> GearState:
     legs = tuple(GearLeg(L.stroke, L.stroke_rate, L.tyre_deflection, L.normal_force, L.friction_force,
-                         L.strut_force, L.contact) for L in m.legs)  # fmt: skip
+                         L.strut_force, L.contact) for L in m.legs)
     return GearState(t=t, legs=legs)  # type: ignore[arg-type]
 
 
@@ -156,7 +156,7 @@ def event_to_msg(e: Event, step: int) -> EventMsg:
 # -- pilot, LSO -------------------------------------------------------------------------------------
 def pilot_to_msg(p: PilotInput, step: int) -> PilotInputMsg:
     m = PilotInputMsg(step=step, stick_pitch=float(p.stick_pitch), stick_roll=float(p.stick_roll),
-                      throttle=float(p.throttle), source=SOURCES.index(p.source))  # fmt: skip
+                      throttle=float(p.throttle), source=SOURCES.index(p.source))
     _header(m, p.t, "body")
     return m
 
@@ -177,7 +177,7 @@ def command_from_msg(m: LaunchCommandMsg, t: float) -> LaunchCommand:
 
 LSO_FIELDS = ("predicted_exit_time", "predicted_deck_pitch", "predicted_deck_pitch_rate", "predicted_heave_rate",
               "deck_pitch", "deck_roll", "wind_over_deck", "realized_exit_time", "realized_deck_pitch",
-              "realized_deck_pitch_rate", "realized_heave_rate")  # fmt: skip
+              "realized_deck_pitch_rate", "realized_heave_rate")
 
 
 def lso_status_to_msg(s: LsoStatus, step: int) -> LsoStatusMsg:

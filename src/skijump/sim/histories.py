@@ -16,7 +16,7 @@ NAMES = (
     "height_above_deck", "speed_deck", "speed_I", "airspeed", "alpha", "pitch", "pitch_deck", "flight_path",
     "load_factor", "stick_pitch", "throttle", "wind_u_I", "wind_w_I",
     *(f"{q}_{g}" for g in GEAR_NAMES for q in ("stroke", "tyre", "normal", "strut")),
-)  # fmt: skip
+)
 
 
 class Histories:
@@ -26,7 +26,7 @@ class Histories:
         self.H = {k: np.full(n, np.nan) for k in NAMES}
 
     def record(self, k: int, t: float, ac: AircraftState, gear: GearState, carrier: CarrierState,
-               pilot: PilotInput | None, wind: WindSample | None) -> None:  # fmt: skip
+               pilot: PilotInput | None, wind: WindSample | None) -> None:
         """Sample k at time t: the aircraft state, gear and carrier of step k, with the pilot input
         and wind used from it (the last ones used, at the final step)."""
         H = self.H

@@ -75,7 +75,7 @@ class HeldPilotInput:
     def at(self, t: float) -> PilotInput:
         """The controls in force at sim time t (s)."""
         return PilotInput(t=t, stick_pitch=self.stick_pitch, stick_roll=self.stick_roll, throttle=self.throttle,
-                          source="human")  # fmt: skip
+                          source="human")
 
 
 class HeldLaunchCommand:
@@ -177,7 +177,7 @@ class ConsoleStick:
     KEYS: ClassVar[dict[str, tuple[int, int, int]]] = {
         "pitch_up": (1, 0, 0), "pitch_down": (-1, 0, 0), "roll_right": (0, 1, 0), "roll_left": (0, -1, 0),
         "throttle_up": (0, 0, 1), "throttle_down": (0, 0, -1),
-    }  # fmt: skip
+    }
 
     def __init__(self, stick_step: float, throttle_step: float, throttle: float = 1.0) -> None:
         self.stick_step = stick_step

@@ -135,7 +135,7 @@ def validate_scenario(doc: Any, source: str = "scenario") -> Config:
         raise ConfigError(
             "clock.mode", f"{cfg.clock.mode!r} with a human at a console ({', '.join(humans)}); "
             "a person needs the clock paced: mode: paced, rate 1.0 (or a fraction, e.g. 0.5)"
-        )  # fmt: skip
+        )
     if cfg.sim.end_time_s < cfg.sim.dt_s:
         raise ConfigError("sim.end_time_s", f"{cfg.sim.end_time_s} is shorter than one step (sim.dt_s = {cfg.sim.dt_s})")
     return cfg

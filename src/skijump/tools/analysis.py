@@ -69,16 +69,16 @@ COLUMNS = (
     "exit_airspeed_mps", "exit_pitch_deg", "exit_flight_path_deg", "exit_deck_pitch_deg",
     "exit_deck_pitch_rate_dps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m",
     "max_stroke_nose_m", "max_stroke_main_m", "max_load_nose_kN", "max_load_main_kN",
-)  # fmt: skip
+)
 EXTRA_COLUMNS = (
     "exit_aoa_deg", "exit_height_sea_m", "lip_height_sea_m", "sink_after_exit_m", "max_aoa_time_s",
     "min_height_time_s", "max_strut_nose_kN", "max_strut_main_kN", "end_time_s", "end_reason", "complete",
-)  # fmt: skip
+)
 ALL_COLUMNS = COLUMNS + EXTRA_COLUMNS
 
 # topics the analysis reads (names as in skijump.nodes.topics, which needs rclpy: not imported here)
 DECK, AIRCRAFT, GEAR, WIND, PILOT, EVENTS = ("/carrier/deck_state", "/aircraft/state", "/aircraft/gear",
-                                             "/airwake/wind", "/pilot/input", "/aircraft/events")  # fmt: skip
+                                             "/airwake/wind", "/pilot/input", "/aircraft/events")
 ANALYSIS_TOPICS = (DECK, WIND, PILOT, AIRCRAFT, GEAR, EVENTS)
 
 
@@ -132,7 +132,7 @@ def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
         last_w = wind_from_msg(w, t) if w is not None else last_w
         last_p = pilot_from_msg(p, t) if p is not None else last_p
         hist.record(k, t, aircraft_from_msg(ac[k], t), gear_from_msg(gear[k], t), carrier_from_msg(deck[k], t),
-                    last_p, last_w)  # fmt: skip
+                    last_p, last_w)
     events.sort(key=lambda e: e.t)
     return hist.H, events
 

@@ -29,7 +29,7 @@ def _pingpong(seconds: float, env: dict[str, str]) -> float:
         out = subprocess.run(
             [sys.executable, "-m", "skijump.tools.pingpong", "ping", str(seconds)],
             env=env, capture_output=True, text=True, timeout=seconds + 60, check=True,
-        )  # fmt: skip
+        )
     finally:  # never leave the echo process behind, whatever happened
         os.killpg(pong.pid, signal.SIGINT)
         try:

@@ -50,9 +50,9 @@ def main(args: argparse.Namespace, domain: int) -> int:
     # the carrier works a step ahead (off the critical path); airwake, pilot and LSO run side by side
     critical = compute.get("aircraft", 0.0) + max(compute.get("airwake", 0.0), compute.get("pilot", 0.0), compute.get("lso", 0.0))
     print(f"physics_share_of_wall={critical / dist_wall:.2f} (critical path: slowest of airwake/pilot/lso + aircraft; "
-          "a node's compute includes publishing its outputs)")  # fmt: skip
+          "a node's compute includes publishing its outputs)")
     print(f"messaging_and_waiting_share_of_wall={1 - critical / dist_wall:.2f}  (all models' compute: {physics:.2f} s)")
     print(f"recorder_compute_s={compute.get('recorder', 0.0):.2f}  messages_recorded={n_msgs}  "
-          f"messages_per_s={n_msgs / dist_wall:.0f}")  # fmt: skip
+          f"messages_per_s={n_msgs / dist_wall:.0f}")
     print(f"distributed_rtf={sim_s / dist_wall:.2f}")
     return 0

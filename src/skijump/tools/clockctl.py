@@ -35,7 +35,7 @@ def main(args: argparse.Namespace) -> int:
                 raise SkijumpError(f"no lockstep clock status within {args.timeout:g} s (domain {args.domain_id})")
             s = got[-1]
             print(f"state={STATES.get(s.state, s.state)} step={s.step} sim_time={s.sim_time:.3f} "
-                  f"real_time_factor={s.real_time_factor:.2f} {s.message}".rstrip())  # fmt: skip
+                  f"real_time_factor={s.real_time_factor:.2f} {s.message}".rstrip())
             return 0
         if args.action == "step":
             client = node.create_client(StepN, topics.STEP)

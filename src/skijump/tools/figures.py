@@ -28,7 +28,7 @@ import numpy as np
 from skijump.models.states import GEAR_NAMES, Event
 
 MARKED = (("release", "release", "k", ":"), ("ramp_entry", "ramp entry", "C0", "--"),
-          ("ramp_exit", "ramp exit", "C3", "--"))  # fmt: skip
+          ("ramp_exit", "ramp exit", "C3", "--"))
 GEAR_LABELS = {
     "nose": "nose gear",
     "right_main": "right main gear",
