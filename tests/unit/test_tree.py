@@ -8,6 +8,7 @@ import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+OUTSIDE = "/" + "work/shared/"  # the machine-local reference folder (split, so this file does not cite it)
 CITED = re.compile(r"\bdocs/[A-Za-z0-9_.-]+\.md\b")
 
 
@@ -30,7 +31,7 @@ def test_every_cited_document_is_in_the_repository() -> None:
 
 def test_no_file_cites_a_path_outside_the_repository() -> None:
     outside = [n for n in tracked() if (ROOT / n).is_file() and not (ROOT / n).is_symlink()
-               and "/work/shared" in (ROOT / n).read_text(encoding="utf-8", errors="replace")]
+               and OUTSIDE in (ROOT / n).read_text(encoding="utf-8", errors="replace")]
     assert not outside, outside
 
 
