@@ -303,3 +303,37 @@ def dataclass_replace(obj, **changes):
     import dataclasses
 
     return dataclasses.replace(obj, **changes)
+
+
+# -- consoles quit cleanly, also after the run, and show the run's state --------------------------------------
+EXITED = re.compile(r"console exited with (\d+)")
+
+
+def exit_status(terminal: Terminal) -> int:
+    screen = terminal.wait("the console's exit", lambda s: EXITED.search(s) is not None)
+    assert "terminate called" not in screen and "Traceback" not in screen, screen
+    return int(EXITED.search(screen).group(1))
+
+
+def test_lso_console_shows_the_run_end_and_its_outcome_then_quits_cleanly_on_q(
+    tmp_path: Path, domain_id: int, terminal: Terminal
+) -> None:
+    path = scenario_file(tmp_path, "human_lso", 2.0)
+    terminal.start(console("lso", domain_id), env_for(domain_id))
+    terminal.wait("the run's state before the run", lambda s: "RUN       waiting for the simulation" in s)
+    proc, log = start_run(path, tmp_path / "run", domain_id)
+    terminal.wait("the run running", lambda s: "RUN       running" in s, proc)
+    finish_run(proc, log)
+    # nobody said LAUNCH: the run ends with the aircraft on the holdback, and the console says so
+    screen = terminal.wait("the run's end", lambda s: "RUN       ENDED" in s and "link: LSO node gone" in s)
+    assert "RUN       ENDED: no launch (the holdback was never released)" in screen and "clock: finished" in screen
+    terminal.keys("q")
+    assert exit_status(terminal) == 0
+
+
+@pytest.mark.parametrize("which", ["pilot", "lso"])
+def test_console_quits_cleanly_on_ctrl_c_with_no_run(which: str, tmp_path: Path, domain_id: int, terminal: Terminal) -> None:
+    terminal.start(console(which, domain_id), env_for(domain_id))
+    terminal.wait("the console's screen", lambda s: "RUN       waiting for the simulation" in s)
+    terminal.keys("C-c")
+    assert exit_status(terminal) == 0

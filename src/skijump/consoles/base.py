@@ -1,5 +1,10 @@
 """What both consoles share: the ROS node spun in a background thread, the curses screen loop,
-clean exit on q, Ctrl-C or SIGTERM, and the formatting of the common status lines."""
+clean exit (status 0) on q, Ctrl-C or SIGTERM, also after the run has ended, the run's state
+(waiting, running, paused, ended with its outcome) and the formatting of the common status lines.
+
+Shutdown order: the screen loop ends, the ROS thread is told to stop and joined (it spins in short
+slices), then the node is destroyed and rclpy shut down: no thread is left inside rclpy when the
+interpreter exits (which aborted the process: "terminate called without an active exception")."""
 
 from __future__ import annotations
 
@@ -17,9 +22,10 @@ from typing import Any
 from skijump.errors import SkijumpError
 
 CLOCK_STATES = {0: "waiting for participants", 1: "running", 2: "paused", 3: "finished", 4: "FAILED"}
+STATE_FINISHED, STATE_FAILED = 3, 4  # ClockStatus.STATE_* (the message class needs rclpy: not imported here)
 PHASE_NAMES = ("holdback", "deck run", "ramp", "airborne")
 REFRESH_S = 0.05  # screen refresh and key poll period (20 Hz): smooth for a person, cheap
-DISPLAY_QOS_DEPTH = 10  # events: keep a few (they are rare and must not be missed)
+SPIN_SLICE_S = 0.05  # the ROS thread spins in slices this long, so that it stops within one on quit
 
 
 def deg(x: float) -> float:
@@ -65,9 +71,37 @@ def deck_line(deck: Any, h_cm: float) -> str:
             f"heave {-deck.position.z - h_cm:+6.2f} m   heave rate {-deck.velocity.z:+5.2f} m/s")
 
 
-def link_line(what: str, publisher: Any) -> str:
+def run_outcome(events: dict[str, float]) -> str:
+    """The takeoff's outcome from the first time (sim s) of each aircraft event kind seen."""
+    if "release" not in events:
+        return "no launch (the holdback was never released)"
+    if "ramp_exit" not in events:
+        return f"launched at t_sim {events['release']:.2f} s, no takeoff (the aircraft never left the ramp)"
+    return f"took off: released at t_sim {events['release']:.2f} s, ramp exit at t_sim {events['ramp_exit']:.2f} s"
+
+
+def run_line(status: Any, events: dict[str, float]) -> str:
+    """The run's state for a person: waiting, running, paused, or ended with its outcome."""
+    if status is None:
+        return "RUN       waiting for the simulation (no clock heard yet: is the run started, same ROS domain?)"
+    if status.state == STATE_FINISHED:
+        return f"RUN       ENDED: {run_outcome(events)}"  # the clock line above shows the clock's own message
+    if status.state == STATE_FAILED:
+        return f"RUN       FAILED: {status.message}"
+    return f"RUN       {CLOCK_STATES.get(status.state, status.state)}"
+
+
+def ended(status: Any) -> bool:
+    return status is not None and status.state in (STATE_FINISHED, STATE_FAILED)
+
+
+def link_line(what: str, publisher: Any, status: Any = None) -> str:
     n = publisher.get_subscription_count()
-    return f"link: {what} {'listening' if n else 'NOT listening yet (is the run started, same domain?)'} ({n})"
+    if n:
+        return f"link: {what} listening ({n})"
+    if ended(status):
+        return f"link: {what} gone (the run has ended)"
+    return f"link: {what} NOT listening yet (is the run started, same domain?) (0)"
 
 
 class Console:
@@ -77,10 +111,32 @@ class Console:
     title = "console"
 
     def __init__(self, node: Any, args: Any) -> None:
+        from skijump_interfaces.msg import ClockStatus, Event
+
+        from skijump.nodes import topics
+
         self.node = node
         self.args = args
         self.lock = threading.Lock()  # ROS callbacks (executor thread) vs keys (main thread)
         self.h_cm = cm_height(getattr(args, "scenario", None))
+        self.status = None  # the clock's latest ClockStatus
+        self.event = None  # the latest aircraft event
+        self.events: dict[str, float] = {}  # event kind -> sim time of its first occurrence
+        node.create_subscription(ClockStatus, topics.STATUS, self._on_status, topics.STATUS_QOS)
+        # the aircraft's event history (transient local): a console started late still gets the run's events
+        node.create_subscription(Event, topics.EVENTS, self._on_event, topics.DATA_QOS)
+
+    def _on_status(self, msg: Any) -> None:
+        if self.status is not None and msg.state == 0 and ended(self.status):
+            self.events = {}  # a new run in the same domain: forget the last one's events
+        self.status = msg
+
+    def _on_event(self, msg: Any) -> None:
+        self.event = msg
+        self.events.setdefault(msg.kind, sim_time(msg))
+
+    def tick(self) -> None:
+        """Called at every screen refresh (main thread); subclasses may update time-driven inputs."""
 
     def lines(self) -> list[str]:
         raise NotImplementedError
@@ -109,7 +165,14 @@ def run_console(name: str, make: Callable[[Any, Any], Console], args: Any) -> in
     console = make(node, args)
     executor = SingleThreadedExecutor()
     executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, name="ros", daemon=True)
+    halt = threading.Event()
+
+    def spin() -> None:
+        with contextlib.suppress(Exception):  # rclpy raises here only while shutting down
+            while not halt.is_set():
+                executor.spin_once(timeout_sec=SPIN_SLICE_S)
+
+    spinner = threading.Thread(target=spin, name="ros")
     spinner.start()
 
     def screen(stdscr: Any) -> None:
@@ -124,16 +187,19 @@ def run_console(name: str, make: Callable[[Any, Any], Console], args: Any) -> in
                 if not console.on_key(key):
                     return
                 key = stdscr.getch()
+            console.tick()
             draw(stdscr, console.lines())
 
     os.environ.setdefault("ESCDELAY", "25")  # a lone Esc is not a key here; do not wait 1 s on it
     try:
         curses.wrapper(screen)
     finally:
+        halt.set()
+        spinner.join()
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
-    return 0 if not stop else 128 + stop[0]
+    return 0  # q, Ctrl-C and SIGTERM all mean "the person is done": a clean exit
 
 
 def draw(stdscr: Any, lines: list[str]) -> None:

@@ -22,6 +22,7 @@ from skijump.consoles.base import (
     link_line,
     now_ns,
     run_console,
+    run_line,
     sim_time,
     wall_msg,
 )
@@ -40,7 +41,7 @@ class LsoConsole(Console):
     def __init__(self, node: Any, args: Any) -> None:
         super().__init__(node, args)
         from rclpy.qos import qos_profile_sensor_data
-        from skijump_interfaces.msg import AircraftState, ClockStatus, DeckState, LaunchCommand, LsoStatus
+        from skijump_interfaces.msg import AircraftState, DeckState, LaunchCommand, LsoStatus
 
         from skijump.nodes import topics
 
@@ -48,7 +49,7 @@ class LsoConsole(Console):
         self.keys = {ord("l"): LaunchCommand.ACTION_LAUNCH, ord("L"): LaunchCommand.ACTION_LAUNCH,
                      ord("h"): LaunchCommand.ACTION_HOLD, ord("H"): LaunchCommand.ACTION_HOLD,
                      ord("a"): LaunchCommand.ACTION_ABORT, ord("A"): LaunchCommand.ACTION_ABORT}
-        self.deck = self.lso = self.aircraft = self.command = self.status = None
+        self.deck = self.lso = self.aircraft = self.command = None
         self.sent: list[str] = []
         self.pub = node.create_publisher(LaunchCommand, topics.LSO_CONSOLE, topics.COMMAND_QOS)
         sensor = qos_profile_sensor_data
@@ -56,7 +57,6 @@ class LsoConsole(Console):
         node.create_subscription(LsoStatus, topics.LSO_STATUS, self._set("lso"), sensor)
         node.create_subscription(AircraftState, topics.AIRCRAFT_STATE, self._set("aircraft"), sensor)
         node.create_subscription(LaunchCommand, topics.LAUNCH_COMMAND, self._set("command"), sensor)
-        node.create_subscription(ClockStatus, topics.STATUS, self._set("status"), topics.STATUS_QOS)
 
     def _set(self, attr: str):
         def store(msg: Any) -> None:
@@ -84,7 +84,8 @@ class LsoConsole(Console):
         a, s, c = self.aircraft, self.lso, self.command
         out = [f"skijump LSO console   ROS domain {self.args.domain_id}",
                clock_line(self.status, None if self.deck is None else sim_time(self.deck)),
-               link_line("LSO node", self.pub), "", deck_line(self.deck, self.h_cm)]
+               run_line(self.status, self.events), link_line("LSO node", self.pub, self.status), "",
+               deck_line(self.deck, self.h_cm)]
         if s is None:
             out.append("LSO MODEL (no LSO status yet)")
         else:

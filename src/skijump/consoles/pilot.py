@@ -17,7 +17,6 @@ import curses
 from typing import Any
 
 from skijump.consoles.base import (
-    DISPLAY_QOS_DEPTH,
     PHASE_NAMES,
     Console,
     clock_line,
@@ -26,6 +25,7 @@ from skijump.consoles.base import (
     link_line,
     now_ns,
     run_console,
+    run_line,
     sim_time,
     wall_msg,
 )
@@ -49,9 +49,9 @@ class PilotConsole(Console):
 
     def __init__(self, node: Any, args: Any) -> None:
         super().__init__(node, args)
-        from rclpy.qos import QoSProfile, qos_profile_sensor_data
+        from rclpy.qos import qos_profile_sensor_data
         from sensor_msgs.msg import Joy
-        from skijump_interfaces.msg import AircraftState, ClockStatus, DeckState, Event, PilotInput
+        from skijump_interfaces.msg import AircraftState, DeckState, PilotInput
 
         from skijump.nodes import topics
 
@@ -60,7 +60,7 @@ class PilotConsole(Console):
                                   invert_pitch=args.invert_pitch, invert_roll=args.invert_roll,
                                   invert_throttle=args.invert_throttle, dead_zone=args.dead_zone)
         self.stick = ConsoleStick(args.stick_step, args.throttle_step)
-        self.aircraft = self.deck = self.in_use = self.status = self.event = None
+        self.aircraft = self.deck = self.in_use = None
         self.joy_count = 0
         self.last_source = "-"
         self.pub = node.create_publisher(PilotInput, topics.PILOT_CONSOLE, topics.STATUS_QOS)
@@ -68,8 +68,6 @@ class PilotConsole(Console):
         node.create_subscription(AircraftState, topics.AIRCRAFT_STATE, self._set("aircraft"), sensor)
         node.create_subscription(DeckState, topics.DECK_STATE, self._set("deck"), sensor)
         node.create_subscription(PilotInput, topics.PILOT_INPUT, self._on_in_use, sensor)
-        node.create_subscription(ClockStatus, topics.STATUS, self._set("status"), topics.STATUS_QOS)
-        node.create_subscription(Event, topics.EVENTS, self._set("event"), QoSProfile(depth=DISPLAY_QOS_DEPTH))
         node.create_subscription(Joy, topics.JOY, self._on_joy, sensor)
 
     def _set(self, attr: str):
@@ -114,7 +112,8 @@ class PilotConsole(Console):
         a, u = self.aircraft, self.in_use
         out = [f"skijump pilot console   ROS domain {self.args.domain_id}",
                clock_line(self.status, None if a is None else sim_time(a)),
-               link_line("pilot node", self.pub) + f"   /joy messages: {self.joy_count}", ""]
+               run_line(self.status, self.events),
+               link_line("pilot node", self.pub, self.status) + f"   /joy messages: {self.joy_count}", ""]
         if a is None:
             out.append("AIRCRAFT  (no aircraft state yet)")
         else:
