@@ -53,22 +53,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         launcher.run()
         has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
     if has_recorder or args.in_process:
-        from skijump.tools.analysis import analyze
+        from skijump.tools.analysis import analyze, summary_preview
 
         rows = analyze([out / "bag"], out)
         print(f"[launch] figures in {out / 'figures'}, summary in {out / 'summary.md'}", flush=True)
         for row in rows:
-            print("[launch] " + ", ".join(f"{k}={_fmt(row.get(k))}" for k in SUMMARY_PREVIEW), flush=True)
+            print("[launch] " + summary_preview(row), flush=True)
     print(f"[launch] outputs in {out}", flush=True)
     return 0
-
-
-SUMMARY_PREVIEW = ("release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "exit_speed_deck_mps",
-                   "exit_airspeed_mps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m")
-
-
-def _fmt(v: object) -> str:
-    return f"{v:.3f}" if isinstance(v, float) else str(v)
 
 
 def cmd_bag(args: argparse.Namespace) -> int:

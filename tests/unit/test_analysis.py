@@ -24,9 +24,12 @@ from skijump.sim.steppers import CarrierStepper, build_deck
 from skijump.tools.analysis import (
     ALL_COLUMNS,
     COLUMNS,
+    QUANTITIES,
     analyze,
+    deck_under_cm,
     histories_from_bag,
     summary_from_result,
+    summary_preview,
 )
 from skijump.tools.bag import RECORDED_TOPICS, open_bag
 from skijump.tools.inprocess import run_in_process
@@ -96,9 +99,15 @@ def test_summary_of_the_bag_equals_the_in_process_summary(run):
     for c in ALL_COLUMNS:
         if isinstance(want[c], float):
             assert same(float(table[0][c]), want[c]), c
+    # summary.md: one line per quantity (name, a value per run side by side, unit), every column but "run"
     md = (out / "summary.md").read_text()
-    assert md.splitlines()[0].startswith("| " + " | ".join(REQUIRED))
-    assert "| first |" in md and "| second |" in md
+    table = [line for line in md.splitlines() if line.startswith("|")]
+    assert table[0] == "| quantity | first | second | unit |"
+    body = [[cell.strip() for cell in line.strip("|").split("|")] for line in table[2:]]
+    assert [b[0] for b in body] == [QUANTITIES[c][0] for c in ALL_COLUMNS if c != "run"]
+    assert [b[-1] for b in body] == [QUANTITIES[c][1] for c in ALL_COLUMNS if c != "run"]
+    exit_line = body[[c for c in ALL_COLUMNS if c != "run"].index("exit_speed_deck_mps")]
+    assert exit_line[1] == exit_line[2] == f"{want['exit_speed_deck_mps']:.3f}"
 
 
 def test_summary_agrees_with_the_events(run):
@@ -145,6 +154,19 @@ def test_summary_agrees_with_the_events(run):
     assert row["max_stroke_nose_m"] == np.max(H["stroke_nose"])
     assert row["max_load_main_kN"] == max(np.max(H["normal_right_main"]), np.max(H["normal_left_main"])) / 1e3
     assert row["complete"] is True and row["end_reason"] == "end time"
+    # one time base: the run's end counts from the release too (the end event at the final step)
+    assert row["end_after_release_s"] == pytest.approx(result.event("end").t - rel.t, abs=1e-9)
+    assert row["max_aoa_time_s"] > row["ramp_exit_time_s"] > row["ramp_entry_time_s"] > 0.0
+
+
+def test_every_column_has_a_quantity_and_unit_and_the_preview_says_the_time_base(run):
+    assert set(QUANTITIES) == set(ALL_COLUMNS)
+    for c, (_name, unit) in QUANTITIES.items():  # the unit agrees with the column name's suffix
+        suffix = {"_s": "s", "_mps": "m/s", "_deg": "deg", "_dps": "deg/s", "_m": "m", "_kN": "kN"}
+        want = next((u for sfx, u in suffix.items() if c.endswith(sfx)), "")
+        assert unit == want, c
+    line = summary_preview(run[4][0])
+    assert f"holdback release at sim time {run[4][0]['release_time_s']:.3f} s; times after it: ramp entry" in line
 
 
 def test_deck_figures_at_the_exit_match_the_carrier_model(run):
@@ -164,6 +186,61 @@ def test_deck_figures_at_the_exit_match_the_carrier_model(run):
     assert row["sink_below_lip_m"] == pytest.approx(row["lip_height_sea_m"] - row["min_height_sea_m"], abs=1e-12)
     # the lip is the deck's highest point: above the flat deck's height over the sea, within the ramp rise
     assert 0.0 < row["lip_height_sea_m"] - (cfg.deck.deck_height_wl_m) < deck.profile.lip_height + 2.0
+
+
+def test_deck_under_the_cm_matches_the_carrier_model(run):
+    """The deck surface under the c.m. (Fig. 7's deck and ramp), against the carrier motion evaluated
+    at the sample's time and the deck point (x_S of the c.m., 0, z_S of the surface there) placed with
+    the full rotation R_IS and position (yaw included): the same to float round-off (1e-9 m)."""
+    cfg, result, _, _, _ = run
+    H = result.histories
+    deck = build_deck(cfg)
+    under = deck_under_cm(H, deck)
+    carrier = CarrierStepper(cfg)
+    on = np.flatnonzero(np.isfinite(under))
+    assert H["x_S"][on].max() > deck.ramp_entry_x  # the ramp is in it
+    for k in on[:: max(1, len(on) // 25)]:
+        c = carrier.step(float(H["t"][k]))
+        x = float(H["x_S"][k])
+        p = c.position_I + c.R_IS @ np.array([x, 0.0, deck.surface_z(x)])
+        assert under[k] == pytest.approx(-p[2], abs=1e-9)
+    # the c.m. rides above it: ~2 m on the struts, never below the surface
+    assert np.all(H["height"][on] - under[on] > 1.0)
+    past = H["x_S"] > deck.lip_x
+    assert past.any() and np.isnan(under[past]).all()  # ahead of the lip: no deck
+
+
+def test_trajectory_starts_at_the_release(run):
+    from skijump.tools.figures import trajectory_xy
+
+    _, result, _, _, _ = run
+    keep, x, _ = trajectory_xy(result.histories, result.events)
+    rel = result.event("release").t
+    t = result.histories["t"]
+    assert t[keep][0] >= rel and t[keep][0] - rel < 0.01 + 1e-9  # the first sample at or after it (dt 10 ms)
+    assert abs(x[keep][0]) < 0.01 * 40.0  # c.m. within one step's travel (< 40 m/s) of the release position
+    assert np.all(np.diff(x[keep]) > 0.0)  # moving forward along x_I from there
+
+
+@pytest.mark.parametrize(("fmt", "magic"), [("pdf", b"%PDF"), ("svg", b"<?xml")])
+def test_figures_in_another_format_and_the_resolution_of_rasters(run, tmp_path, fmt, magic):
+    _, _, bag, _, _ = run
+    analyze([bag], tmp_path / fmt, fmt=fmt)
+    files = sorted((tmp_path / fmt / "figures").iterdir())
+    assert len(files) == 9 and all(p.suffix == f".{fmt}" and p.read_bytes()[:len(magic)] == magic for p in files)
+    if fmt == "pdf":  # and a PNG at 80 dpi: Fig. 5 is 8 x 4.5 in -> 640 x 360 pixels (IHDR width, height)
+        analyze([bag], tmp_path / "png80", dpi=80)
+        head = (tmp_path / "png80" / "figures" / "fig05_carrier_pitch.png").read_bytes()[16:24]
+        assert (int.from_bytes(head[:4], "big"), int.from_bytes(head[4:], "big")) == (640, 360)
+
+
+def test_bad_format_or_dpi_is_refused_naming_the_option(run, tmp_path):
+    from skijump.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"--format.*'gif'.*png, pdf, svg"):
+        analyze([run[2]], tmp_path, fmt="gif")
+    with pytest.raises(ConfigError, match=r"--dpi.*5000.*\[20, 1200\]"):
+        analyze([run[2]], tmp_path, dpi=5000)
 
 
 def test_figures_are_written(run):

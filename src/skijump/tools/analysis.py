@@ -13,7 +13,9 @@ One implementation of the summary: :func:`histories_from_bag` builds from a bag 
 arrays (same keys, same values) as :class:`skijump.sim.runner.RunResult`, and both
 :func:`analyze` and :func:`summary_from_result` (for an in-process run) call :func:`summarize`.
 
-Summary columns (:data:`COLUMNS`; times in s, angles in deg, lengths in m, forces in kN):
+Summary columns (:data:`COLUMNS`; times in s, angles in deg, lengths in m, forces in kN). One time
+base: every time counts from the holdback release, except ``release_time_s``, the release's own sim
+time (the origin of the others); :data:`QUANTITIES` names each column and its unit for people.
 
 - ``run``: the label (default: the scenario name).
 - ``release_time_s``: sim time of the holdback release (the ``release`` event).
@@ -38,8 +40,9 @@ Summary columns (:data:`COLUMNS`; times in s, angles in deg, lengths in m, force
 - ``max_load_nose_kN``, ``max_load_main_kN``: largest *tyre normal force* N_i (deck reaction along
   the contact normal) over the whole run. The strut forces are in ``max_strut_*_kN``.
 
-Extra columns follow (:data:`EXTRA_COLUMNS`): exit AoA and heights, the times of the extremes,
-the c.m. sink after the exit, the end of the run and whether the bag is complete.
+Extra columns follow (:data:`EXTRA_COLUMNS`): exit AoA and heights, the times of the extremes (after
+the release), the c.m. sink after the exit, the end of the run (``end_after_release_s``, after the
+release; NaN without one), why it ended and whether the bag is complete.
 """
 
 from __future__ import annotations
@@ -72,9 +75,40 @@ COLUMNS = (
 )
 EXTRA_COLUMNS = (
     "exit_aoa_deg", "exit_height_sea_m", "lip_height_sea_m", "sink_after_exit_m", "max_aoa_time_s",
-    "min_height_time_s", "max_strut_nose_kN", "max_strut_main_kN", "end_time_s", "end_reason", "complete",
+    "min_height_time_s", "max_strut_nose_kN", "max_strut_main_kN", "end_after_release_s", "end_reason", "complete",
 )
 ALL_COLUMNS = COLUMNS + EXTRA_COLUMNS
+# column -> (quantity, unit) for people: summary.md and the printed summary
+QUANTITIES = {
+    "run": ("run", ""),
+    "release_time_s": ("holdback release (sim time)", "s"),
+    "ramp_entry_time_s": ("ramp entry, after the release", "s"),
+    "ramp_exit_time_s": ("ramp exit (main axles past the lip), after the release", "s"),
+    "exit_speed_deck_mps": ("speed relative to the deck at the exit", "m/s"),
+    "exit_airspeed_mps": ("airspeed at the exit", "m/s"),
+    "exit_pitch_deg": ("pitch attitude at the exit (horizon)", "deg"),
+    "exit_flight_path_deg": ("flight-path angle at the exit (inertial, climb +)", "deg"),
+    "exit_deck_pitch_deg": ("carrier pitch at the exit (bow up +)", "deg"),
+    "exit_deck_pitch_rate_dps": ("carrier pitch rate at the exit", "deg/s"),
+    "max_aoa_deg": ("largest angle of attack from the exit on", "deg"),
+    "min_height_sea_m": ("lowest c.m. height above the sea from the exit on", "m"),
+    "sink_below_lip_m": ("sink below the lip's exit height (>= 0: at or below it)", "m"),
+    "max_stroke_nose_m": ("largest nose strut stroke", "m"),
+    "max_stroke_main_m": ("largest main strut stroke", "m"),
+    "max_load_nose_kN": ("largest nose tyre normal force", "kN"),
+    "max_load_main_kN": ("largest main tyre normal force", "kN"),
+    "exit_aoa_deg": ("angle of attack at the exit", "deg"),
+    "exit_height_sea_m": ("c.m. height above the sea at the exit", "m"),
+    "lip_height_sea_m": ("lip height above the sea at the exit", "m"),
+    "sink_after_exit_m": ("c.m. sink after the exit", "m"),
+    "max_aoa_time_s": ("time of the largest AoA, after the release", "s"),
+    "min_height_time_s": ("time of the lowest c.m., after the release", "s"),
+    "max_strut_nose_kN": ("largest nose strut force", "kN"),
+    "max_strut_main_kN": ("largest main strut force", "kN"),
+    "end_after_release_s": ("end of the run, after the release", "s"),
+    "end_reason": ("why the run ended", ""),
+    "complete": ("bag complete", ""),
+}
 
 # topics the analysis reads (names as in skijump.nodes.topics, which needs rclpy: not imported here)
 DECK, AIRCRAFT, GEAR, WIND, PILOT, EVENTS = ("/carrier/deck_state", "/aircraft/state", "/aircraft/gear",
@@ -143,11 +177,24 @@ def _ns_time(t: Any) -> Any:
     return np.round(np.asarray(t, dtype=float) * NS_PER_S) / NS_PER_S
 
 
+def carrier_point_height(H: dict[str, np.ndarray], x: Any, z: Any) -> np.ndarray:
+    """Height above the mean sea surface of the carrier point (x_S, 0, z_S) (m; scalars or one value per
+    sample) at each sample, m, from the carrier heave, pitch and roll (yaw does not change a height)."""
+    R = euler_to_matrix(H["carrier_roll"], H["carrier_pitch"], np.zeros_like(H["carrier_pitch"]))
+    return H["carrier_heave"] - (R[2][0] * x + R[2][2] * z)
+
+
 def lip_height(H: dict[str, np.ndarray], deck: Any) -> np.ndarray:
     """Height of the ramp lip (x_S = lip_x, y_S = 0, z_S = lip_z) above the mean sea surface at each
-    sample, m, from the carrier heave, pitch and roll (yaw does not change a height)."""
-    R = euler_to_matrix(H["carrier_roll"], H["carrier_pitch"], np.zeros_like(H["carrier_pitch"]))
-    return H["carrier_heave"] - (R[2][0] * deck.lip_x + R[2][2] * deck.lip_z)
+    sample, m."""
+    return carrier_point_height(H, deck.lip_x, deck.lip_z)
+
+
+def deck_under_cm(H: dict[str, np.ndarray], deck: Any) -> np.ndarray:
+    """Height above the mean sea surface of the deck surface point under the aircraft's c.m. (x_S of
+    the c.m., centreline) at each sample, m; NaN where the c.m. is off the deck (ahead of the lip)."""
+    z = np.array([deck.surface_z(float(x)) if math.isfinite(x) else math.nan for x in H["x_S"]])
+    return carrier_point_height(H, H["x_S"], z)
 
 
 def summarize(
@@ -212,7 +259,7 @@ def summarize(
         "min_height_time_s": t_h - t_rel,
         "max_strut_nose_kN": float(np.nanmax(H["strut_nose"])) / 1e3,
         "max_strut_main_kN": float(max(np.nanmax(H[f"strut_{g}"]) for g in mains)) / 1e3,
-        "end_time_s": t_end if math.isfinite(t_end) else float(t[-1]),
+        "end_after_release_s": (t_end if math.isfinite(t_end) else float(t[-1])) - t_rel,
         "end_reason": end.detail if end is not None else "incomplete",
         "complete": bool(complete),
     }
@@ -268,34 +315,51 @@ def safe_name(label: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.+-]", "_", label) or "run"
 
 
-def analyze(bags: list[Path], out: Path, labels: list[str] | None = None, figures: bool = True) -> list[dict]:
+def analyze(
+    bags: list[Path],
+    out: Path,
+    labels: list[str] | None = None,
+    figures: bool = True,
+    legends: list[str] | None = None,
+    fmt: str = "png",
+    dpi: int | None = None,
+) -> list[dict]:
     """Figures (per run; compared when several) and summary.csv / summary.md in ``out`` (see module
-    docstring). Returns the summary rows."""
+    docstring). ``legends``: what each run stands for, in the comparison legends and summary.md
+    (default: the labels); ``fmt``, ``dpi``: the figures' file format and resolution. Returns the
+    summary rows."""
     from skijump.tools import figures as figs
 
     if not bags:
         raise ConfigError("bags", "give at least one bag")
-    if labels is not None and len(labels) != len(bags):
-        raise ConfigError(
-            "--labels",
-            f"{len(labels)} label(s) for {len(bags)} bag(s); give one label per bag",
-        )
+    for name, given in (("--labels", labels), ("--legends", legends)):
+        if given is not None and len(given) != len(bags):
+            raise ConfigError(name, f"{len(given)} given for {len(bags)} bag(s); give one per bag")
+    if fmt not in figs.FORMATS:
+        raise ConfigError("--format", f"{fmt!r} is not allowed; expected one of {', '.join(figs.FORMATS)}")
+    dpi = figs.DEFAULT_DPI if dpi is None else dpi
+    if not 20 <= dpi <= 1200:
+        raise ConfigError("--dpi", f"{dpi} is out of range; allowed [20, 1200] dots per inch")
+    output = figs.Output(fmt, dpi)
     runs = [load_run(Path(b)) for b in bags]
     names = labels if labels is not None else [str(s.name) for s, *_ in runs]
     names = _unique_labels(list(names))
+    legends = list(legends) if legends is not None else names
     rows = [summarize(H, ev, s, name, bag.complete) for name, (s, H, ev, bag) in zip(names, runs, strict=True)]
     out.mkdir(parents=True, exist_ok=True)
     if figures:
         for name, (s, H, ev, _) in zip(names, runs, strict=True):
-            # one run: out/figures/*.png (the run command's output contract); several: one folder each
+            # one run: out/figures/fig*.<fmt> (the run command's output contract); several: one folder each
             where = out / "figures" if len(runs) == 1 else out / "figures" / safe_name(name)
-            figs.plot_run(H, ev, name, where, lip=lip_height(H, _deck(s)))
+            deck = _deck(s)
+            figs.plot_run(H, ev, name, where, lip=lip_height(H, deck), deck=deck_under_cm(H, deck), out=output)
         if len(runs) > 1:
             figs.plot_comparison(
-                [(name, H, ev) for name, (_, H, ev, _) in zip(names, runs, strict=True)],
+                [(legend, H, ev) for legend, (_, H, ev, _) in zip(legends, runs, strict=True)],
                 out / "figures" / "compare",
+                output,
             )
-    write_summary(rows, out)
+    write_summary(rows, out, legends if legends != names else None)
     return rows
 
 
@@ -305,8 +369,9 @@ def _deck(scenario: Any) -> Any:
     return build_deck(scenario)
 
 
-def write_summary(rows: list[dict], out: Path) -> tuple[Path, Path]:
-    """``out/summary.csv`` (floats at full precision, repr) and ``out/summary.md`` (rounded)."""
+def write_summary(rows: list[dict], out: Path, legends: Sequence[str] | None = None) -> tuple[Path, Path]:
+    """``out/summary.csv`` (one row per run, floats at full precision, repr) and ``out/summary.md``
+    (:func:`summary_markdown`, rounded)."""
     out.mkdir(parents=True, exist_ok=True)
     csv_path, md_path = out / "summary.csv", out / "summary.md"
     with csv_path.open("w", newline="", encoding="utf-8") as f:
@@ -314,7 +379,7 @@ def write_summary(rows: list[dict], out: Path) -> tuple[Path, Path]:
         w.writerow(ALL_COLUMNS)
         for r in rows:
             w.writerow([repr(r[c]) if isinstance(r[c], float) else r[c] for c in ALL_COLUMNS])
-    md_path.write_text(markdown_table(rows) + "\n\n" + _MD_NOTES, encoding="utf-8")
+    md_path.write_text(summary_markdown(rows, legends), encoding="utf-8")
     return csv_path, md_path
 
 
@@ -327,18 +392,45 @@ def _fmt(v: Any) -> str:
 
 
 def markdown_table(rows: list[dict], columns: Sequence[str] = ALL_COLUMNS) -> str:
-    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
-    lines += ["| " + " | ".join(_fmt(r[c]) for c in columns) + " |" for r in rows]
+    """The summary as a table a person reads: one line per quantity (its name, value and unit); one
+    value column per run, side by side, headed by the run's label ("value" for a single run)."""
+    heads = ["value"] if len(rows) == 1 else [str(r["run"]) for r in rows]
+    lines = ["| quantity | " + " | ".join(heads) + " | unit |", "|---|" + "---:|" * len(heads) + "---|"]
+    for c in columns:
+        if c == "run":
+            continue
+        name, unit = QUANTITIES[c]
+        lines.append(f"| {name} | " + " | ".join(_fmt(r[c]) for r in rows) + f" | {unit} |")
     return "\n".join(lines)
 
 
+def summary_markdown(rows: list[dict], legends: Sequence[str] | None = None) -> str:
+    """summary.md: the runs (with their legends, e.g. Table 1's modes), the table, the notes."""
+    runs = legends if legends is not None else [str(r["run"]) for r in rows]
+    head = "# Summary of " + ("the run " if len(rows) == 1 else f"{len(rows)} runs: ") + ", ".join(runs)
+    return f"{head}\n\n{markdown_table(rows)}\n\n{_MD_NOTES}"
+
+
+SUMMARY_PREVIEW = (("ramp_entry_time_s", "ramp entry"), ("ramp_exit_time_s", "ramp exit"),
+                   ("exit_speed_deck_mps", "exit speed (deck)"), ("exit_airspeed_mps", "exit airspeed"),
+                   ("max_aoa_deg", "max AoA"), ("min_height_sea_m", "min height above the sea"),
+                   ("sink_below_lip_m", "sink below the lip"))
+
+
+def summary_preview(row: dict) -> str:
+    """One line of the main figures, the time base said once: the release's sim time, then times after it."""
+    items = ", ".join(f"{name} {_fmt(row[c])} {QUANTITIES[c][1]}" for c, name in SUMMARY_PREVIEW)
+    return f"{row['run']}: holdback release at sim time {_fmt(row['release_time_s'])} s; times after it: {items}"
+
+
 _MD_NOTES = """\
-Times in s after the holdback release (release_time_s: sim time of the release); exit values at the
-ramp_exit event (main axles past the lip), interpolated between macro steps; angles relative to the
-Earth's horizon (flight path: inertial); airspeed relative to the local air; max AoA and min height
-(c.m. above the mean sea surface) over the samples from the exit on; sink_below_lip = lip height above
-the sea at the exit - min height (>= 0: the c.m. sank to or below the lip's exit height); strokes over
-the whole run; loads = tyre normal forces (strut forces: max_strut_*). See skijump.tools.analysis.
+Times in s after the holdback release, except the release itself (its sim time); exit values at the
+ramp exit (both main axles past the lip), interpolated between macro steps; angles relative to the
+Earth's horizon (flight path: inertial); airspeed relative to the local air; the largest AoA and the
+lowest height (c.m. above the mean sea surface) over the samples from the exit on; sink below the lip
+= lip height above the sea at the exit - lowest height (>= 0: the c.m. sank to or below the lip's exit
+height); strokes over the whole run; loads are tyre normal forces. Full precision and the column
+names: summary.csv; definitions: skijump.tools.analysis.
 """
 
 
@@ -362,12 +454,21 @@ def add_analyze_arguments(p: argparse.ArgumentParser) -> None:
         metavar="LABEL",
         help="one legend label per bag (default: scenario names)",
     )
+    p.add_argument(
+        "--legends",
+        nargs="+",
+        metavar="TEXT",
+        help="one legend text per bag for the comparison figures and summary.md (default: the labels)",
+    )
     p.add_argument("--no-figures", action="store_true", help="write the summary only")
+    p.add_argument("--format", choices=("png", "pdf", "svg"), default="png", help="figure file format (default png)")
+    p.add_argument("--dpi", type=int, default=None, help="raster resolution in dots per inch, [20, 1200] (default 150)")
 
 
 def cmd_analyze(args: argparse.Namespace) -> int:
     out = args.out or Path(args.bags[0]).resolve().parent / "analysis"
-    rows = analyze(list(args.bags), out, args.labels, figures=not args.no_figures)
+    rows = analyze(list(args.bags), out, args.labels, figures=not args.no_figures, legends=args.legends, fmt=args.format,
+                   dpi=args.dpi)
     print(markdown_table(rows, COLUMNS))
     print(f"summary: {out / 'summary.csv'}, {out / 'summary.md'}; figures: {out / 'figures'}")
     return 0

@@ -1,22 +1,29 @@
-"""The paper's figures (Wang, Wang & Qu 2013, Figs. 5-18) from a run's histories and events (PNG).
+"""The paper's figures (Wang, Wang & Qu 2013, Figs. 5-18) from a run's histories and events.
 
 ``plot_run(H, events, label, out_dir)``: one run, Figs. 5-13 (carrier pitch and roll, trajectory
 profile, velocity, angle of attack, pitch angle, flight-path angle, gear strokes, tyre compressions).
 ``plot_comparison(runs, out_dir)``: several runs overlaid, Figs. 14-18 (trajectories, airspeeds, AoA,
-pitch angles, flight-path angles); the legend is each run's label.
+pitch angles, flight-path angles); the legend is each run's label (with what it stands for, e.g.
+Table 1's modes, when the caller gives it).
 
 ``H`` holds the history arrays of :class:`skijump.sim.runner.RunResult` (or
 :func:`skijump.tools.analysis.histories_from_bag`). Time axes are seconds after the holdback release
-(the paper's 0 s; sim time when there is no release): one run's figures include the holdback
-(negative times), the comparisons start at the release. The release, ramp entry and ramp exit are
-marked (vertical lines on time plots, markers on the trajectory and on compared curves). Angles in degrees, relative to the Earth's
-horizon unless the title says otherwise.
+(the paper's 0 s; sim time when there is no release): one run's time histories include the holdback
+(negative times), the trajectories and the comparisons start at the release. The trajectory's x axis
+is the distance along x_I from the c.m.'s position at the release; with ``deck`` it shows the deck
+and ramp surface under the c.m. (as the aircraft met them) and with ``lip`` the lip at the exit. The
+release, ramp entry and ramp exit are marked for every run (vertical lines on one run's time plots,
+markers in the run's colour elsewhere, explained once in the legend). Angles in degrees.
+
+Files: ``<name>.<fmt>`` with ``fmt`` one of :data:`FORMATS`, rasters at ``dpi`` (default 150: 1200 x
+675 pixels for the 8 x 4.5 in time plots).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -29,6 +36,21 @@ from skijump.models.states import GEAR_NAMES, Event
 
 MARKED = (("release", "release", "k", ":"), ("ramp_entry", "ramp entry", "C0", "--"),
           ("ramp_exit", "ramp exit", "C3", "--"))
+SYMBOLS = {"release": "o", "ramp_entry": "s", "ramp_exit": "^"}
+FORMATS = ("png", "pdf", "svg")
+DEFAULT_DPI = 150
+
+
+@dataclass(frozen=True)
+class Output:
+    """How figures are written: file format (one of FORMATS) and raster resolution (dots per inch)."""
+
+    fmt: str = "png"
+    dpi: int = DEFAULT_DPI
+
+    def path(self, out_dir: Path, stem: str) -> Path:
+        return out_dir / f"{stem}.{self.fmt}"
+
 GEAR_LABELS = {
     "nose": "nose gear",
     "right_main": "right main gear",
@@ -36,10 +58,13 @@ GEAR_LABELS = {
 }
 
 
-def _save(fig, path: Path) -> None:
+def _save(fig, path: Path, out: Output) -> Path:
     fig.subplots_adjust(left=0.1, right=0.97, bottom=0.12, top=0.91)  # fixed margins: no layout pass
-    fig.savefig(path, dpi=100)
+    # no creation date in PDF/SVG metadata: the same run gives the same files
+    meta = {"png": {}, "pdf": {"CreationDate": None}, "svg": {"Date": None}}[out.fmt]
+    fig.savefig(path, dpi=out.dpi, format=out.fmt, metadata=meta)
     plt.close(fig)
+    return path
 
 
 def _first(events: Sequence[Event], kind: str) -> float:
@@ -60,6 +85,7 @@ def _mark_times(ax, events: Sequence[Event], t0: float) -> None:
 
 def _time_figure(
     path: Path,
+    out: Output,
     title: str,
     ylabel: str,
     t: np.ndarray,
@@ -76,8 +102,7 @@ def _time_figure(
     ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.4)
     ax.legend(fontsize=8, loc="best")
-    _save(fig, path)
-    return path
+    return _save(fig, path, out)
 
 
 def plot_run(
@@ -86,16 +111,20 @@ def plot_run(
     label: str,
     out_dir: Path,
     lip: np.ndarray | None = None,
+    deck: np.ndarray | None = None,
+    out: Output = Output(),
 ) -> list[Path]:
-    """Figs. 5-13 of one run as PNG files in ``out_dir``; ``lip`` (optional) the ramp lip's height above
-    the sea at each sample, drawn on the trajectory at the exit."""
+    """Figs. 5-13 of one run in ``out_dir``; ``lip`` (optional) the ramp lip's height above the sea at
+    each sample, drawn on the trajectory at the exit; ``deck`` (optional) the deck surface's height
+    under the c.m. at each sample (NaN off the deck), drawn under the trajectory."""
     out_dir.mkdir(parents=True, exist_ok=True)
     t0 = _t0(events)
     t = H["t"] - t0
     deg = np.degrees
     paths = [
         _time_figure(
-            out_dir / "fig05_carrier_pitch.png",
+            out.path(out_dir, "fig05_carrier_pitch"),
+            out,
             f"Fig. 5  Carrier pitch angle ({label})",
             "pitch angle (deg, bow up +)",
             t,
@@ -104,7 +133,8 @@ def plot_run(
             t0,
         ),
         _time_figure(
-            out_dir / "fig06_carrier_roll.png",
+            out.path(out_dir, "fig06_carrier_roll"),
+            out,
             f"Fig. 6  Carrier roll angle ({label})",
             "roll angle (deg, starboard down +)",
             t,
@@ -113,13 +143,16 @@ def plot_run(
             t0,
         ),
         _trajectory(
-            out_dir / "fig07_trajectory.png",
+            out.path(out_dir, "fig07_trajectory"),
+            out,
             f"Fig. 7  Trajectory profile ({label})",
             [(label, H, events)],
             lip=lip,
+            deck=deck,
         ),
         _time_figure(
-            out_dir / "fig08_velocity.png",
+            out.path(out_dir, "fig08_velocity"),
+            out,
             f"Fig. 8  Velocity ({label})",
             "speed (m/s)",
             t,
@@ -132,7 +165,8 @@ def plot_run(
             t0,
         ),
         _time_figure(
-            out_dir / "fig09_aoa.png",
+            out.path(out_dir, "fig09_aoa"),
+            out,
             f"Fig. 9  Angle of attack ({label})",
             "angle of attack (deg)",
             t,
@@ -141,19 +175,21 @@ def plot_run(
             t0,
         ),
         _time_figure(
-            out_dir / "fig10_pitch.png",
+            out.path(out_dir, "fig10_pitch"),
+            out,
             f"Fig. 10  Pitch angle ({label})",
-            "pitch angle (deg, relative to the horizon)",
+            "pitch angle (deg, nose up +)",
             t,
             [
-                ("pitch angle", deg(H["pitch"])),
+                ("pitch relative to the horizon", deg(H["pitch"])),
                 ("pitch relative to the deck", deg(H["pitch_deck"])),
             ],
             events,
             t0,
         ),
         _time_figure(
-            out_dir / "fig11_flight_path.png",
+            out.path(out_dir, "fig11_flight_path"),
+            out,
             f"Fig. 11  Flight-path angle ({label})",
             "inertial flight-path angle (deg, climb +)",
             t,
@@ -162,7 +198,8 @@ def plot_run(
             t0,
         ),
         _time_figure(
-            out_dir / "fig12_gear_strokes.png",
+            out.path(out_dir, "fig12_gear_strokes"),
+            out,
             f"Fig. 12  Strut strokes of the landing gears ({label})",
             "stroke (m, compression +)",
             t,
@@ -171,7 +208,8 @@ def plot_run(
             t0,
         ),
         _time_figure(
-            out_dir / "fig13_tyre_compressions.png",
+            out.path(out_dir, "fig13_tyre_compressions"),
+            out,
             f"Fig. 13  Tyre compressions ({label})",
             "tyre compression (m)",
             t,
@@ -190,52 +228,62 @@ def _distance(H: dict[str, np.ndarray], events: Sequence[Event]) -> tuple[np.nda
     return H["x_I"] - x0, t0
 
 
+def _event_key(ax) -> None:
+    """Legend entries for the event markers, in black: the same symbols mark every run in its colour."""
+    for kind, name, _, _ in MARKED:
+        ax.plot([], [], SYMBOLS[kind], color="k", ms=7, mfc="none", label=name)
+
+
+def _mark_events(ax, H: dict, events: Sequence[Event], x: np.ndarray, y: np.ndarray, color: str) -> None:
+    """The release, ramp entry and ramp exit on a curve (x, y over H["t"]), in the curve's colour."""
+    for kind, _, _, _ in MARKED:
+        te = _first(events, kind)
+        if math.isfinite(te):
+            ax.plot(np.interp(te, H["t"], x), np.interp(te, H["t"], y), SYMBOLS[kind], color=color, ms=7, mfc="none")
+
+
+def trajectory_xy(H: dict[str, np.ndarray], events: Sequence[Event]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(keep, x, h) of a trajectory plot: the samples from the release on (all without a release), the
+    distance along x_I from the c.m.'s position at the release (m) and the c.m. height above the sea (m)."""
+    x, t0 = _distance(H, events)
+    keep = H["t"] >= t0 if math.isfinite(_first(events, "release")) else np.ones_like(x, dtype=bool)
+    return keep, x, H["height"]
+
+
 def _trajectory(
     path: Path,
+    out: Output,
     title: str,
     runs: list[tuple[str, dict, Sequence[Event]]],
     lip: np.ndarray | None = None,
+    deck: np.ndarray | None = None,
 ) -> Path:
     fig, ax = plt.subplots(figsize=(9, 4.5))
-    symbols = {"release": "o", "ramp_entry": "s", "ramp_exit": "^"}
     for i, (label, H, events) in enumerate(runs):
-        x, t0 = _distance(H, events)
+        keep, x, h = trajectory_xy(H, events)
         color = f"C{i}"
-        keep = H["t"] >= t0 if len(runs) > 1 else np.ones_like(x, dtype=bool)  # compared: from the release on
-        ax.plot(
-            x[keep],
-            H["height"][keep],
-            color=color,
-            lw=1.4,
-            label=label if len(runs) > 1 else "c.m. height",
-        )
-        for kind, name, _, _ in MARKED:
-            te = _first(events, kind)
-            if math.isfinite(te):
-                ax.plot(
-                    np.interp(te, H["t"], x),
-                    np.interp(te, H["t"], H["height"]),
-                    symbols[kind],
-                    color=color,
-                    ms=7,
-                    mfc="none",
-                    label=name if i == 0 else None,
-                )
+        ax.plot(x[keep], h[keep], color=color, lw=1.4, label=label if len(runs) > 1 else "c.m. height")
+        _mark_events(ax, H, events, x, h, color)
+        if deck is not None:
+            on = keep & np.isfinite(deck)
+            ax.plot(x[on], deck[on], color="0.3", lw=2.5, solid_capstyle="butt",
+                    label="deck and ramp surface under the c.m. (as met, the ship moving)")
         t_exit = _first(events, "ramp_exit")
         if lip is not None and math.isfinite(t_exit):
-            h = float(np.interp(t_exit, H["t"], lip))
-            ax.axhline(h, color="C3", ls=":", lw=1.0, label=f"ramp lip at the exit ({h:.1f} m)")
+            hl = float(np.interp(t_exit, H["t"], lip))
+            ax.axhline(hl, color="C3", ls=":", lw=1.0, label=f"ramp lip at the exit ({hl:.1f} m)")
+    _event_key(ax)
     ax.set_title(title)
-    ax.set_xlabel("distance from the release position along x_I (m)")
-    ax.set_ylabel("c.m. height above the mean sea surface (m)")
+    ax.set_xlabel("distance from the c.m.'s position at the release along x_I (m)")
+    ax.set_ylabel("height above the mean sea surface (m)")
     ax.grid(True, alpha=0.4)
     ax.legend(fontsize=8, loc="best")
-    _save(fig, path)
-    return path
+    return _save(fig, path, out)
 
 
 def _overlay(
     path: Path,
+    out: Output,
     title: str,
     ylabel: str,
     key: str,
@@ -248,64 +296,26 @@ def _overlay(
         y = scale(H[key])
         keep = H["t"] >= t0  # from the release on, as the paper's figures
         ax.plot(H["t"][keep] - t0, y[keep], color=f"C{i}", lw=1.4, label=label)
-        te = _first(events, "ramp_exit")
-        if math.isfinite(te):
-            ax.plot(
-                te - t0,
-                np.interp(te, H["t"], y),
-                "^",
-                color=f"C{i}",
-                ms=7,
-                mfc="none",
-                label="ramp exit" if i == 0 else None,
-            )
+        _mark_events(ax, H, events, H["t"] - t0, y, f"C{i}")
+    _event_key(ax)
     ax.set_title(title)
     ax.set_xlabel("time after holdback release (s)")
     ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.4)
     ax.legend(fontsize=8, loc="best")
-    _save(fig, path)
-    return path
+    return _save(fig, path, out)
 
 
-def plot_comparison(runs: list[tuple[str, dict, Sequence[Event]]], out_dir: Path) -> list[Path]:
-    """Figs. 14-18: the runs (label, histories, events) overlaid, PNG files in ``out_dir``."""
+def plot_comparison(runs: list[tuple[str, dict, Sequence[Event]]], out_dir: Path, out: Output = Output()) -> list[Path]:
+    """Figs. 14-18: the runs (legend label, histories, events) overlaid, files in ``out_dir``."""
     out_dir.mkdir(parents=True, exist_ok=True)
+    deg = np.degrees
     return [
-        _trajectory(
-            out_dir / "fig14_trajectories.png",
-            "Fig. 14  Ski-jump takeoff trajectories",
-            runs,
-        ),
-        _overlay(
-            out_dir / "fig15_airspeeds.png",
-            "Fig. 15  Airspeeds",
-            "airspeed (m/s)",
-            "airspeed",
-            runs,
-        ),
-        _overlay(
-            out_dir / "fig16_aoa.png",
-            "Fig. 16  Angles of attack",
-            "angle of attack (deg)",
-            "alpha",
-            runs,
-            np.degrees,
-        ),
-        _overlay(
-            out_dir / "fig17_pitch.png",
-            "Fig. 17  Pitch angles",
-            "pitch angle (deg, relative to the horizon)",
-            "pitch",
-            runs,
-            np.degrees,
-        ),
-        _overlay(
-            out_dir / "fig18_flight_path.png",
-            "Fig. 18  Flight-path angles",
-            "inertial flight-path angle (deg, climb +)",
-            "flight_path",
-            runs,
-            np.degrees,
-        ),
+        _trajectory(out.path(out_dir, "fig14_trajectories"), out, "Fig. 14  Ski-jump takeoff trajectories", runs),
+        _overlay(out.path(out_dir, "fig15_airspeeds"), out, "Fig. 15  Airspeeds", "airspeed (m/s)", "airspeed", runs),
+        _overlay(out.path(out_dir, "fig16_aoa"), out, "Fig. 16  Angles of attack", "angle of attack (deg)", "alpha", runs, deg),
+        _overlay(out.path(out_dir, "fig17_pitch"), out, "Fig. 17  Pitch angles", "pitch angle (deg, relative to the horizon)",
+                 "pitch", runs, deg),
+        _overlay(out.path(out_dir, "fig18_flight_path"), out, "Fig. 18  Flight-path angles",
+                 "inertial flight-path angle (deg, climb +)", "flight_path", runs, deg),
     ]

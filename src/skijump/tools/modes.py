@@ -20,11 +20,11 @@ from pathlib import Path
 from skijump.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[3]
-MODES = (
-    ("B-", "paper_b_minus"),
-    ("B+", "paper_b_plus"),
-    ("C-", "paper_c_minus"),
-    ("C+", "paper_c_plus"),
+MODES = (  # label, scenario, Table 1's setting (ship motion at the ramp exit, time of the stick pull)
+    ("B-", "paper_b_minus", "bow up, pull at the ramp exit"),
+    ("B+", "paper_b_plus", "bow up, pull 1 s after the exit"),
+    ("C-", "paper_c_minus", "bow down, pull at the ramp exit"),
+    ("C+", "paper_c_plus", "bow down, pull 1 s after the exit"),
 )
 
 
@@ -53,11 +53,11 @@ def run_modes(
     """Run B-, B+, C-, C+ and analyse them into ``out``; returns the summary rows."""
     from skijump.tools.analysis import analyze
 
-    files = [scenarios_dir / f"{name}.yaml" for _, name in MODES]
+    files = [scenarios_dir / f"{name}.yaml" for _, name, _ in MODES]
     missing = [str(f) for f in files if not f.exists()]
     if missing:
         raise ConfigError("modes", f"scenario file(s) missing: {', '.join(missing)}")
-    bags = [out / name / "bag" for _, name in MODES]
+    bags = [out / name / "bag" for _, name, _ in MODES]
     workers = max(1, min(len(MODES), jobs or os.cpu_count() or 1))
     with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
         done = list(
@@ -68,7 +68,8 @@ def run_modes(
                 [end_time_s] * len(files),
             )
         )
-    return analyze([Path(b) for b in done], out, [label for label, _ in MODES])
+    legends = [f"{label}: {setting}" for label, _, setting in MODES]
+    return analyze([Path(b) for b in done], out, [label for label, _, _ in MODES], legends=legends)
 
 
 def add_modes_arguments(p: argparse.ArgumentParser) -> None:
