@@ -1,7 +1,8 @@
 """``./skijump``: the project's one command-line tool.
 
     ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--in-process]
-    ./skijump analyze BAG... --out DIR
+    ./skijump analyze BAG... --out DIR [--format png|pdf|svg] [--dpi N]
+    ./skijump export BAG [--format csv|parquet] [--out FILE]
     ./skijump replay BAG [--rate K | --asap] [--topics T...]
     ./skijump modes [--out DIR]
     ./skijump console pilot|lso [--domain-id N]
@@ -133,11 +134,15 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
 
-    from skijump.tools import analysis, modes, replay
+    from skijump.tools import analysis, export, modes, replay
 
     an = sub.add_parser("analyze", help="the paper's figures and a summary table from one or more bags")
     analysis.add_analyze_arguments(an)
     an.set_defaults(func=analysis.cmd_analyze)
+
+    ex = sub.add_parser("export", help="a bag's time series as CSV or Parquet, units in the column names")
+    export.add_export_arguments(ex)
+    ex.set_defaults(func=export.cmd_export)
 
     rp = sub.add_parser("replay", help="republish a bag's topics on ROS 2 with /clock")
     replay.add_replay_arguments(rp)

@@ -17,6 +17,16 @@ NAMES = (
     "load_factor", "stick_pitch", "throttle", "wind_u_I", "wind_w_I",
     *(f"{q}_{g}" for g in GEAR_NAMES for q in ("stroke", "tyre", "normal", "strut")),
 )
+# the unit of each history ("-": dimensionless; phase: index into skijump.models.states.PHASES; load
+# factor n_z, 1 in level flight; stick in [-1, 1], aft +; throttle in [0, 1]; wind_w_I down +, frame I)
+UNITS = {
+    "t": "s", "phase": "-", "carrier_pitch": "rad", "carrier_roll": "rad", "carrier_heave": "m",
+    "carrier_pitch_rate": "rad/s", "x_S": "m", "x_I": "m", "height": "m", "height_above_deck": "m",
+    "speed_deck": "m/s", "speed_I": "m/s", "airspeed": "m/s", "alpha": "rad", "pitch": "rad", "pitch_deck": "rad",
+    "flight_path": "rad", "load_factor": "-", "stick_pitch": "-", "throttle": "-", "wind_u_I": "m/s",
+    "wind_w_I": "m/s",
+    **{f"{q}_{g}": u for g in GEAR_NAMES for q, u in (("stroke", "m"), ("tyre", "m"), ("normal", "N"), ("strut", "N"))},
+}
 
 
 class Histories:
