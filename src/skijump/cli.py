@@ -6,7 +6,7 @@
     ./skijump replay BAG [--rate K | --asap] [--topics T...]
     ./skijump modes [--out DIR]
     ./skijump console pilot|lso [--domain-id N]
-    ./skijump bench lockstep | run
+    ./skijump bench lockstep | run | replay
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
     ./skijump env-plot SCENARIO [--out DIR]
@@ -101,6 +101,10 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
+    if args.what == "replay":
+        from skijump.tools import bench_replay
+
+        return bench_replay.main(args, args.domain_id if args.domain_id is not None else default_domain())
     if args.what == "run":
         from skijump.tools import bench_run
 
@@ -181,11 +185,12 @@ def build_parser() -> argparse.ArgumentParser:
     clock.set_defaults(func=cmd_clock)
 
     bench = sub.add_parser("bench", help="benchmarks that print figures")
-    bench.add_argument("what", choices=["lockstep", "run"],
+    bench.add_argument("what", choices=["lockstep", "run", "replay"],
                        help="lockstep: steps/s with 1, 2, 4 participants vs an rclpy ping-pong; "
-                       "run: the default scenario's real-time factor distributed and in-process")
+                       "run: the default scenario's real-time factor distributed and in-process; "
+                       "replay: the replay's achieved rate at 1x, 4x, 10x, asap with a subscriber")
     bench.add_argument("scenario", nargs="?", type=Path, default=ROOT / "scenarios" / "paper_sea_state_4.yaml",
-                       help="for run: the scenario (default scenarios/paper_sea_state_4.yaml)")
+                       help="for run and replay: the scenario (default scenarios/paper_sea_state_4.yaml)")
     bench.add_argument("--steps", type=int, default=3000, help="lockstep steps per measurement (default 3000)")
     bench.add_argument("--seconds", type=float, default=3.0, help="ping-pong measurement time (default 3 s)")
     bench.add_argument("--domain-id", type=domain_id, default=None, help="ROS_DOMAIN_ID to use (default: $ROS_DOMAIN_ID or 0)")

@@ -121,6 +121,14 @@ def replay(bag: Path, domain_id: int, *args: str) -> subprocess.CompletedProcess
     )
 
 
+def stats_of(r: subprocess.CompletedProcess[str]) -> dict:
+    """The --json statistics line; the last line is achieved_rate=<x>, the same figure."""
+    lines = r.stdout.strip().splitlines()
+    stats = json.loads(lines[-2])
+    assert lines[-1] == f"achieved_rate={stats['achieved_rate']:.3f}"
+    return stats
+
+
 def received(sink: subprocess.Popen, out: Path) -> list[dict]:
     sink.wait(timeout=120)
     assert sink.returncode == 0, sink.stdout.read() if sink.stdout else ""
@@ -141,7 +149,7 @@ def test_asap_replay_delivers_every_message_in_order(bag, tmp_path, domain_id):
     sink, out = start_sink(tmp_path, bag, total, domain_id)
     r = replay(bag, domain_id, "--asap", "--wait-all", "--wait", "30")
     assert r.returncode == 0, r.stderr
-    stats = json.loads(r.stdout.strip().splitlines()[-1])
+    stats = stats_of(r)
     assert stats["matched"] is True
     assert stats["counts"] == {t: len(v) for t, v in want.items()}
     got = received(sink, out)
@@ -169,7 +177,7 @@ def test_paced_replay_keeps_the_pace_and_the_topic_filter(bag, tmp_path, domain_
         "30",
     )
     assert r.returncode == 0, r.stderr
-    stats = json.loads(r.stdout.strip().splitlines()[-1])
+    stats = stats_of(r)
     got = received(sink, out)
     have = by_topic(got)
     assert set(have) == set(topics)  # nothing from the other topics, within a 1 s linger
@@ -179,6 +187,7 @@ def test_paced_replay_keeps_the_pace_and_the_topic_filter(bag, tmp_path, domain_
     due = stats["span_s"] / rate
     assert stats["span_s"] == pytest.approx(3.0, abs=0.011)  # steps 0..300 of 10 ms
     assert due <= stats["publish_wall_s"] < due + 1.5
+    assert stats["achieved_rate"] == pytest.approx(stats["span_s"] / stats["publish_wall_s"], rel=1e-12)
     clock = [row["t"] for row in got if row["topic"] == "/clock"]
     assert clock[-1] - clock[0] >= 0.9 * due  # the subscriber saw the pace too (10 % for delivery jitter)
 
@@ -188,7 +197,7 @@ def test_replay_starts_after_the_wait_timeout_without_subscribers(bag, domain_id
     r = replay(bag, domain_id, "--asap", "--wait", "0.5", "--topics", "/aircraft/events")
     assert r.returncode == 0, r.stderr
     assert "no subscriber matched within 0.5 s; starting anyway" in r.stderr
-    assert json.loads(r.stdout.strip().splitlines()[-1])["counts"] == {"/aircraft/events": 2}
+    assert stats_of(r)["counts"] == {"/aircraft/events": 2}
     assert time.monotonic() - t0 >= 0.5
 
 
@@ -196,3 +205,45 @@ def test_unknown_topic_is_refused_by_name(bag, domain_id):
     r = replay(bag, domain_id, "--topics", "/no/such/topic")
     assert r.returncode == 2
     assert "--topics: /no/such/topic not in the bag" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_start_and_end_replay_only_that_range_of_the_bag(bag, tmp_path, domain_id):
+    b = open_bag(bag)
+    t0 = next(b.messages()).time_ns
+    # messages whose log time lies in [1.0 s, 2.0 s] after the bag's first message
+    want = [m.data for m in b.messages(["/aircraft/state"]) if 1.0 <= (m.time_ns - t0) / 1e9 <= 2.0]
+    assert len(want) == 101  # steps 100..200 of 10 ms
+    sink, out = start_sink(tmp_path, bag, len(want), domain_id)
+    r = replay(bag, domain_id, "--asap", "--topics", "/aircraft/state", "--start", "1", "--end", "2", "--wait", "30")
+    assert r.returncode == 0, r.stderr
+    stats = stats_of(r)
+    assert stats["counts"] == {"/aircraft/state": 101} and stats["span_s"] == pytest.approx(1.0, abs=1e-9)
+    assert same_lists(by_topic(received(sink, out)).get("/aircraft/state"), want)
+
+
+def test_loop_replays_the_range_until_interrupted(bag, domain_id):
+    proc = subprocess.Popen([sys.executable, "-m", "skijump.tools.replay", str(bag), "--domain-id", str(domain_id), "--json",
+                             "--rate", "20", "--loop", "--end", "0.5", "--topics", "/clock", "--wait", "0"],
+                            env=env_for(domain_id), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(4.0)  # 0.5 s of bag at 20x = 25 ms per pass: many passes (the start takes ~1 s)
+    proc.send_signal(2)  # Ctrl-C: the normal end of a loop
+    out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 0, err
+    lines = out.strip().splitlines()
+    stats = json.loads(lines[-2])
+    assert lines[-1].startswith("achieved_rate=") and stats["interrupted"] is True and stats["passes"] >= 2
+    per_pass = 51  # /clock of steps 0..50
+    assert stats["passes"] * per_pass <= stats["counts"]["/clock"] < (stats["passes"] + 1) * per_pass
+
+
+def test_bad_range_is_refused_naming_the_option(bag, domain_id):
+    r = replay(bag, domain_id, "--start", "2", "--end", "1")
+    assert r.returncode == 2 and "--end: 1.0 is out of range; allowed > --start (2 s)" in r.stderr, r.stderr
+
+
+def test_wait_for_subscribers_defaults_to_two_seconds(bag, domain_id):
+    t0 = time.monotonic()
+    r = replay(bag, domain_id, "--asap", "--topics", "/aircraft/events")
+    took = time.monotonic() - t0
+    assert r.returncode == 0 and "no subscriber matched within 2 s; starting anyway" in r.stderr, r.stderr
+    assert 2.0 <= took < 10.0  # 2 s of waiting plus the interpreter, rclpy and bag start-up
