@@ -20,6 +20,7 @@ code 2 for bad input, 1 for a failed run), never a traceback.
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 import time
 from pathlib import Path
@@ -121,10 +122,26 @@ def cmd_clock(args: argparse.Namespace) -> int:
         args.domain_id = default_domain()
     if args.action == "step" and (args.n is None or args.n < 1):
         raise ConfigError("n", "step needs a number of steps N >= 1")
+    if not 0.0 < args.timeout <= 600.0:
+        raise ConfigError("--timeout", f"{args.timeout:g} is out of range; allowed (0, 600] s")
     return clockctl.main(args)
 
 
-def build_parser() -> argparse.ArgumentParser:
+TOOL_COMMANDS = (  # name, module, argument adder, command function, help
+    ("analyze", "skijump.tools.analysis", "add_analyze_arguments", "cmd_analyze",
+     "the paper's figures and a summary table from one or more bags"),
+    ("export", "skijump.tools.export", "add_export_arguments", "cmd_export",
+     "a bag's time series as CSV or Parquet, units in the column names"),
+    ("replay", "skijump.tools.replay", "add_replay_arguments", "cmd_replay", "republish a bag's topics on ROS 2 with /clock"),
+    ("console", "skijump.consoles.cli", "add_console_arguments", "cmd_console",
+     "human-in-the-loop consoles: pilot (stick, throttle) or lso (LAUNCH/HOLD/ABORT)"),
+    ("modes", "skijump.tools.modes", "add_modes_arguments", "cmd_modes",
+     "run and compare Table 1's control modes B-, B+, C-, C+ (in-process)"),
+)
+
+
+def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
+    """The parser; with ``chosen``, only that command's module is imported for its arguments."""
     p = argparse.ArgumentParser(prog="skijump", description="Carrier-based aircraft ski-jump takeoff simulation (ROS 2 Jazzy).")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -138,29 +155,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
 
-    from skijump.tools import analysis, export, modes, replay
-
-    an = sub.add_parser("analyze", help="the paper's figures and a summary table from one or more bags")
-    analysis.add_analyze_arguments(an)
-    an.set_defaults(func=analysis.cmd_analyze)
-
-    ex = sub.add_parser("export", help="a bag's time series as CSV or Parquet, units in the column names")
-    export.add_export_arguments(ex)
-    ex.set_defaults(func=export.cmd_export)
-
-    rp = sub.add_parser("replay", help="republish a bag's topics on ROS 2 with /clock")
-    replay.add_replay_arguments(rp)
-    rp.set_defaults(func=replay.cmd_replay)
-
-    from skijump.consoles.cli import add_console_arguments, cmd_console
-
-    console = sub.add_parser("console", help="human-in-the-loop consoles: pilot (stick, throttle) or lso (LAUNCH/HOLD/ABORT)")
-    add_console_arguments(console)
-    console.set_defaults(func=cmd_console)
-
-    md = sub.add_parser("modes", help="run and compare Table 1's control modes B-, B+, C-, C+ (in-process)")
-    modes.add_modes_arguments(md)
-    md.set_defaults(func=modes.cmd_modes)
+    # commands whose arguments live in their (heavier) modules: imported only when that command is
+    # parsed, so that e.g. `./skijump clock status` does not load numpy and the analysis first
+    for name, module, add, func, text in TOOL_COMMANDS:
+        sp = sub.add_parser(name, help=text)
+        if chosen in (None, name):
+            mod = importlib.import_module(module)
+            getattr(mod, add)(sp)
+            sp.set_defaults(func=getattr(mod, func))
 
     bag = sub.add_parser("bag", help="inspect a bag (info), or recover one its recorder left open (recover)")
     bag.add_argument("action", choices=["info", "recover"])
@@ -181,7 +183,8 @@ def build_parser() -> argparse.ArgumentParser:
     clock.add_argument("action", choices=["pause", "resume", "step", "status"])
     clock.add_argument("n", nargs="?", type=int, help="for step: how many steps to run before pausing again")
     clock.add_argument("--domain-id", type=domain_id, help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")
-    clock.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the clock (default 10)")
+    clock.add_argument("--timeout", type=float, default=2.0,
+                       help="seconds to wait for the clock, (0, 600] (default 2: a run's clock answers well within it)")
     clock.set_defaults(func=cmd_clock)
 
     bench = sub.add_parser("bench", help="benchmarks that print figures")
@@ -199,7 +202,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    chosen = next((a for a in argv if not a.startswith("-")), None)
+    args = build_parser(chosen).parse_args(argv)
     try:
         return int(args.func(args))
     except ConfigError as exc:

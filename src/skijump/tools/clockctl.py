@@ -1,7 +1,10 @@
 """``./skijump clock pause|resume|step N|status``: control a running lockstep clock.
 
 Talks to the clock's services (``/lockstep/pause``, ``/lockstep/resume``, ``/lockstep/step``) or
-reads its ``/lockstep/status``, in the ROS domain given by ``--domain-id`` or ``$ROS_DOMAIN_ID``.
+reads its ``/lockstep/status`` (transient local: the latest status arrives as soon as the reader
+matches), in the ROS domain given by ``--domain-id`` or ``$ROS_DOMAIN_ID``. Waits up to ``--timeout``
+(default 2 s) for the clock; during a run a command answers in well under a second (discovery on
+the local host plus one request), measured by ``tests/integration/test_lockstep.py``.
 """
 
 from __future__ import annotations
@@ -12,6 +15,17 @@ import time
 from skijump.errors import SkijumpError
 
 STATES = {0: "waiting", 1: "running", 2: "paused", 3: "finished", 4: "failed"}
+POLL_S = 0.01  # graph and callback poll period: discovery is noticed within 10 ms (rclpy's own waits poll at 0.25 s)
+
+
+def _until(node, ready, timeout: float) -> bool:
+    """Spin ``node`` until ``ready()`` or ``timeout`` s have passed; returns ``ready()``."""
+    import rclpy
+
+    deadline = time.monotonic() + timeout
+    while not ready() and time.monotonic() < deadline:
+        rclpy.spin_once(node, timeout_sec=POLL_S)
+    return bool(ready())
 
 
 def main(args: argparse.Namespace) -> int:
@@ -28,11 +42,9 @@ def main(args: argparse.Namespace) -> int:
         if args.action == "status":
             got: list[ClockStatus] = []
             node.create_subscription(ClockStatus, topics.STATUS, got.append, topics.STATUS_QOS)
-            deadline = time.monotonic() + args.timeout
-            while not got and time.monotonic() < deadline:
-                rclpy.spin_once(node, timeout_sec=0.1)
-            if not got:
-                raise SkijumpError(f"no lockstep clock status within {args.timeout:g} s (domain {args.domain_id})")
+            if not _until(node, lambda: got, args.timeout):
+                raise SkijumpError(f"no lockstep clock status within {args.timeout:g} s in ROS domain {args.domain_id} "
+                                   "(is a run going, with the same --domain-id?)")
             s = got[-1]
             print(f"state={STATES.get(s.state, s.state)} step={s.step} sim_time={s.sim_time:.3f} "
                   f"real_time_factor={s.real_time_factor:.2f} {s.message}".rstrip())
@@ -43,10 +55,11 @@ def main(args: argparse.Namespace) -> int:
         else:
             client = node.create_client(Trigger, topics.PAUSE if args.action == "pause" else topics.RESUME)
             request = Trigger.Request()
-        if not client.wait_for_service(timeout_sec=args.timeout):
-            raise SkijumpError(f"no lockstep clock answered within {args.timeout:g} s (domain {args.domain_id})")
+        if not _until(node, client.service_is_ready, args.timeout):
+            raise SkijumpError(f"no lockstep clock answered within {args.timeout:g} s in ROS domain {args.domain_id} "
+                               "(is a run going, with the same --domain-id?)")
         future = client.call_async(request)
-        rclpy.spin_until_future_complete(node, future, timeout_sec=args.timeout)
+        _until(node, future.done, args.timeout)
         reply = future.result()
         if reply is None:
             raise SkijumpError("the clock did not reply")
