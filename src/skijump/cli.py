@@ -6,7 +6,7 @@
     ./skijump replay BAG [--rate K | --asap] [--topics T...]
     ./skijump modes [--out DIR]
     ./skijump console pilot|lso [--domain-id N]
-    ./skijump bench lockstep | run | replay
+    ./skijump bench lockstep | run | replay | clock
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
     ./skijump env-plot SCENARIO [--out DIR]
@@ -102,10 +102,9 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    if args.what == "replay":
-        from skijump.tools import bench_replay
-
-        return bench_replay.main(args, args.domain_id if args.domain_id is not None else default_domain())
+    if args.what in ("replay", "clock"):
+        module = importlib.import_module(f"skijump.tools.bench_{args.what}")
+        return module.main(args, args.domain_id if args.domain_id is not None else default_domain())
     if args.what == "run":
         from skijump.tools import bench_run
 
@@ -183,15 +182,16 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     clock.add_argument("action", choices=["pause", "resume", "step", "status"])
     clock.add_argument("n", nargs="?", type=int, help="for step: how many steps to run before pausing again")
     clock.add_argument("--domain-id", type=domain_id, help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")
-    clock.add_argument("--timeout", type=float, default=2.0,
-                       help="seconds to wait for the clock, (0, 600] (default 2: a run's clock answers well within it)")
+    clock.add_argument("--timeout", type=float, default=3.0,
+                       help="seconds to wait for the clock, (0, 600] (default 3: a run's clock answers well within it)")
     clock.set_defaults(func=cmd_clock)
 
     bench = sub.add_parser("bench", help="benchmarks that print figures")
-    bench.add_argument("what", choices=["lockstep", "run", "replay"],
+    bench.add_argument("what", choices=["lockstep", "run", "replay", "clock"],
                        help="lockstep: steps/s with 1, 2, 4 participants vs an rclpy ping-pong; "
                        "run: the default scenario's real-time factor distributed and in-process; "
-                       "replay: the replay's achieved rate at 1x, 4x, 10x, asap with a subscriber")
+                       "replay: the replay's achieved rate at 1x, 4x, 10x, asap with a subscriber; "
+                       "clock: wall time of ./skijump clock commands during a paced run")
     bench.add_argument("scenario", nargs="?", type=Path, default=ROOT / "scenarios" / "paper_sea_state_4.yaml",
                        help="for run and replay: the scenario (default scenarios/paper_sea_state_4.yaml)")
     bench.add_argument("--steps", type=int, default=3000, help="lockstep steps per measurement (default 3000)")

@@ -3,8 +3,9 @@
 Talks to the clock's services (``/lockstep/pause``, ``/lockstep/resume``, ``/lockstep/step``) or
 reads its ``/lockstep/status`` (transient local: the latest status arrives as soon as the reader
 matches), in the ROS domain given by ``--domain-id`` or ``$ROS_DOMAIN_ID``. Waits up to ``--timeout``
-(default 2 s) for the clock; during a run a command answers in well under a second (discovery on
-the local host plus one request), measured by ``tests/integration/test_lockstep.py``.
+(default 3 s) for the clock; during a run a command answers in about a second, most of it process
+start-up (the clock announces itself every 250 ms: ``setup/fastdds_clock.xml``); ``./skijump bench
+clock`` prints the figures.
 """
 
 from __future__ import annotations
