@@ -248,7 +248,7 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     started = "the run with the pilot node listening, the pre-pull stick in use, t_sim >= 1 s"
     terminal.wait(started, lambda s: "pilot node listening" in s and "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
     t_key_wall = time.time_ns()
-    terminal.keys(*["Down"] * 5, *["s"] * 5)  # ten presses of "stick aft": -0.60 -> +0.40
+    terminal.keys(*["NPage"] * 5, *["]"] * 5)  # ten presses of "trim aft": -0.60 -> +0.40
     screen = terminal.wait("the key input in use", lambda s: "IN USE    stick pitch +0.40" in s and "(human)" in s, proc)
     t_key_sim = sim_t(screen)
     terminal.wait("1.2 s of sim after the key input", lambda s: sim_t(s) >= t_key_sim + 1.2, proc)
@@ -269,11 +269,11 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     assert all(p.source == HUMAN for p in msgs)
     stick = [p.stick_pitch for p in msgs]
     received = [ns(p.received) for p in msgs]
-    # key presses arrive one by one: the run may use intermediate stick positions, in 0.1 steps
+    # trim key presses arrive one by one: the run may use intermediate stick positions, in 0.1 steps
     k_key = next(k for k, s in enumerate(stick) if s != stick[0])
     k_joy = next(k for k, s in enumerate(stick) if abs(s + 0.7) < 1e-6)  # Joy axes are float32 (6e-8)
     assert stick[0] == scenario.pilot.pre_pull_stick and received[:k_key] == [0] * k_key
-    assert abs(stick[k_joy - 1] - 0.4) < 1e-12  # ten key steps of 0.1 from -0.6 (float sums: 1e-12)
+    assert abs(stick[k_joy - 1] - 0.4) < 1e-12  # ten trim steps of 0.1 from -0.6 (float sums: 1e-12)
     assert all(s == stick[k_joy] for s in stick[k_joy:])  # held to the end
     assert all(abs(round((s - stick[0]) / 0.1) * 0.1 - (s - stick[0])) < 1e-12 for s in stick[:k_joy])
     assert t_key_wall <= received[k_key] <= received[k_joy - 1] < t_joy_wall <= received[k_joy]
@@ -337,3 +337,26 @@ def test_console_quits_cleanly_on_ctrl_c_with_no_run(which: str, tmp_path: Path,
     terminal.wait("the console's screen", lambda s: "RUN       waiting for the simulation" in s)
     terminal.keys("C-c")
     assert exit_status(terminal) == 0
+
+
+def test_holding_a_key_deflects_the_stick_and_releasing_it_returns_to_the_trim(
+    tmp_path: Path, domain_id: int, terminal: Terminal
+) -> None:
+    path = scenario_file(tmp_path, "human_pilot", 5.0)
+    terminal.start(console("pilot", domain_id, "--stick-rate", "1.5"), env_for(domain_id))
+    proc, log = start_run(path, tmp_path / "run", domain_id)
+    terminal.wait("the run with the pre-pull stick in use", lambda s: "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
+    t_end = time.monotonic() + 0.8
+    while time.monotonic() < t_end:  # "Down" held: the press, then a terminal's auto-repeat at ~30 Hz
+        terminal.keys("Down")
+        time.sleep(1 / 30)
+    terminal.wait("the stick back at the trim", lambda s: "CONSOLE   stick pitch -0.60" in s, proc)
+    finish_run(proc, log)
+
+    bag = open_bag(tmp_path / "run" / "bag")
+    stick = [bag.decode(m).stick_pitch for m in bag.messages(["/pilot/input"])]
+    # held >= 0.8 s at 1.5 per s: >= 1.2 of travel from -0.6, clamped at +1.0 (full aft); a loaded machine
+    # may let a repeat come late and the stick start back early, so ask for half of it
+    assert max(stick) >= -0.6 + 0.6 and max(stick) <= 1.0
+    assert stick[0] == -0.6 and stick[-1] == -0.6  # from the trim (the pre-pull), back to exactly it
+    assert min(stick) == -0.6  # never past the trim on the way back

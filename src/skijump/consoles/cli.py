@@ -28,8 +28,10 @@ def add_console_arguments(parser: argparse.ArgumentParser) -> None:
         "pilot", help="pilot console: stick and throttle (keyboard or /joy) for a scenario with pilot source: human",
         description="Pilot console. Publishes the stick and throttle on /pilot/console (keys, or sensor_msgs/Joy on "
         "/joy from any joystick driver); shows airspeed, angle of attack, pitch, flight path, height above the sea, "
-        "phase and deck motion live. Keys: Up/w stick forward (nose down), Down/s aft (nose up), Left/a Right/d roll, "
-        "+/- throttle, c centre, q quit. Joystick axes follow the ROS convention (stick forward and left positive).",
+        "phase and deck motion live. Keys, held as a flight simulator's: Up/w stick forward (nose down), Down/s aft "
+        "(nose up), Left/a Right/d roll, released the stick springs back to the trim; PgDn/] PgUp/[ trim aft/forward, "
+        "t trim at the stick's position, +/- throttle, c centre, q quit. Joystick axes follow the ROS convention "
+        "(stick forward and left positive).",
     )
     lso = sub.add_parser(
         "lso", help="LSO console: deck, LSO advice, LAUNCH/HOLD/ABORT for a scenario with lso source: human",
@@ -51,8 +53,14 @@ def add_console_arguments(parser: argparse.ArgumentParser) -> None:
     pilot.add_argument("--invert-throttle", action="store_true", help="flip the throttle axis")
     pilot.add_argument("--dead-zone", type=_fraction(0.0, 1.0, True), default=0.1, metavar="D",
                        help="Joy dead zone in [0, 1): |axis| <= D reads 0, the rest rescaled (default 0.1)")
+    pilot.add_argument("--stick-rate", type=_fraction(0.0, 20.0, False), default=1.5, metavar="R",
+                       help="stick travel per second while a key is held, and back to the trim on release, "
+                       "in (0, 20] (default 1.5: centre to full in 0.67 s)")
     pilot.add_argument("--stick-step", type=_fraction(0.0, 1.0, False), default=0.1, metavar="S",
-                       help="stick change per key press (default 0.1)")
+                       help="pitch trim change per trim key press, in (0, 1] (default 0.1)")
+    pilot.add_argument("--key-repeat-delay", type=_fraction(0.05, 2.0, False), default=0.55, metavar="S",
+                       help="seconds a lone key press counts as held, to bridge the terminal's auto-repeat delay, "
+                       "in (0.05, 2] (default 0.55)")
     pilot.add_argument("--throttle-step", type=_fraction(0.0, 1.0, False), default=0.05, metavar="S",
                        help="throttle change per key press (default 0.05)")
 

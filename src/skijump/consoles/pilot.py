@@ -3,9 +3,11 @@
 Publishes a ``skijump_interfaces/PilotInput`` (source HUMAN, ``received`` = wall time of the key
 press or Joy message, step 0) at every change; the pilot node of a ``source: human`` scenario
 holds the latest and uses it at every step. ``sensor_msgs/Joy`` on ``/joy`` (any joystick driver,
-e.g. ``ros2 run joy joy_node``) sets the axes through :class:`skijump.sim.human.JoyMapping`; keys
-step the stick and throttle. Until the person acts the console follows the controls the simulation
-uses (``/pilot/input``), so the first key press steps from those.
+e.g. ``ros2 run joy joy_node``) sets the axes through :class:`skijump.sim.human.JoyMapping`; the
+keyboard works as a flight simulator's (:mod:`skijump.consoles.keyboard`): hold to deflect the stick
+at a rate, release and it springs back to the trim; trim keys step the trim; +/- step the throttle.
+Until the person acts the console follows the controls the simulation uses (``/pilot/input``), so
+the trim starts at the stick the run uses (the scenario's pre-pull).
 
 Shows live: airspeed, angle of attack, pitch, flight-path angle, height above the sea, load factor,
 phase, ready status, deck pitch/roll/heave, the console's controls and those in use, the last event.
@@ -14,6 +16,7 @@ phase, ready status, deck pitch/roll/heave, the console's controls and those in 
 from __future__ import annotations
 
 import curses
+import time
 from typing import Any
 
 from skijump.consoles.base import (
@@ -29,7 +32,8 @@ from skijump.consoles.base import (
     sim_time,
     wall_msg,
 )
-from skijump.sim.human import ConsoleStick, JoyMapping
+from skijump.consoles.keyboard import KeyboardStick
+from skijump.sim.human import JoyMapping
 
 KEYS = {
     curses.KEY_UP: "pitch_down", ord("w"): "pitch_down",  # stick forward: nose down
@@ -38,10 +42,13 @@ KEYS = {
     curses.KEY_RIGHT: "roll_right", ord("d"): "roll_right",
     ord("+"): "throttle_up", ord("="): "throttle_up",
     ord("-"): "throttle_down", ord("_"): "throttle_down",
+    curses.KEY_NPAGE: "trim_up", ord("]"): "trim_up",  # trim aft (nose up)
+    curses.KEY_PPAGE: "trim_down", ord("["): "trim_down",  # trim forward (nose down)
+    ord("t"): "trim",  # trim at the stick's position
     ord("c"): "centre",
 }
-HELP = ("keys: Up/w stick forward (nose down)  Down/s stick aft (nose up)  Left/a Right/d roll  "
-        "+/- throttle  c centre  q quit")
+HELP = ("keys (hold): Up/w stick forward (nose down)  Down/s aft (nose up)  Left/a Right/d roll; "
+        "PgDn/] PgUp/[ trim aft/forward  t trim here  +/- throttle  c centre  q quit")
 
 
 class PilotConsole(Console):
@@ -59,7 +66,7 @@ class PilotConsole(Console):
         self.mapping = JoyMapping(axis_pitch=args.axis_pitch, axis_roll=args.axis_roll, axis_throttle=args.axis_throttle,
                                   invert_pitch=args.invert_pitch, invert_roll=args.invert_roll,
                                   invert_throttle=args.invert_throttle, dead_zone=args.dead_zone)
-        self.stick = ConsoleStick(args.stick_step, args.throttle_step)
+        self.stick = KeyboardStick(args.stick_rate, args.stick_step, args.throttle_step, args.key_repeat_delay)
         self.aircraft = self.deck = self.in_use = None
         self.joy_count = 0
         self.last_source = "-"
@@ -104,9 +111,15 @@ class PilotConsole(Console):
         action = KEYS.get(key)
         if action is not None:
             with self.lock:
-                self.stick.key(action)
+                self.stick.press(action, time.monotonic())
                 self._publish("keyboard")
         return True
+
+    def tick(self) -> None:
+        """A held or released key moves the stick between key presses: publish as it moves."""
+        with self.lock:
+            if self.stick.update(time.monotonic()):
+                self._publish("keyboard")
 
     def lines(self) -> list[str]:
         a, u = self.aircraft, self.in_use
