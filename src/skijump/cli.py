@@ -3,7 +3,7 @@
     ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--in-process]
     ./skijump analyze BAG... --out DIR [--format png|pdf|svg] [--dpi N]
     ./skijump export BAG [--format csv|parquet] [--out FILE]
-    ./skijump replay BAG [--rate K | --asap] [--topics T...]
+    ./skijump replay BAG [--rate K | --asap] [--topics T...] [--start S] [--end S] [--loop]
     ./skijump modes [--out DIR]
     ./skijump console pilot|lso [--domain-id N]
     ./skijump bench lockstep | run | replay | clock
