@@ -47,8 +47,8 @@ KEYS = {
     ord("t"): "trim",  # trim at the stick's position
     ord("c"): "centre",
 }
-HELP = ("keys (hold): Up/w stick forward (nose down)  Down/s aft (nose up)  Left/a Right/d roll; "
-        "PgDn/] PgUp/[ trim aft/forward  t trim here  +/- throttle  c centre  q quit")
+HELP = ["keys (hold): Up/w stick forward (nose down)  Down/s aft (nose up)  Left/a Right/d roll",
+        "      trim: PgDn/] aft  PgUp/[ forward  t here    +/- throttle  c centre  q quit"]
 
 
 class PilotConsole(Console):
@@ -150,7 +150,7 @@ class PilotConsole(Console):
             )
         e = self.event
         out.append("last event: -" if e is None else f"last event: {e.kind} at {sim_time(e):.2f} s {e.detail}".rstrip())
-        out += ["", HELP]
+        out += ["", *HELP]
         return out
 
 
