@@ -83,7 +83,7 @@ def run_outcome(events: dict[str, float]) -> str:
 def run_line(status: Any, events: dict[str, float]) -> str:
     """The run's state for a person: waiting, running, paused, or ended with its outcome."""
     if status is None:
-        return "RUN       waiting for the simulation (no clock heard yet: is the run started, same ROS domain?)"
+        return "RUN       waiting for the simulation (no clock heard yet)"
     if status.state == STATE_FINISHED:
         return f"RUN       ENDED: {run_outcome(events)}"  # the clock line above shows the clock's own message
     if status.state == STATE_FAILED:
