@@ -1,6 +1,6 @@
 # The paper's example (Wang, Wang & Qu 2013, section 6.1): Varyag deck, 55 m ramp, carrier at 12.86 m/s,
-# Sea State 4. Variants (Table 1's modes, the human-in-the-loop runs, calm) name this file as their
-# `base:` and give only their differences.
+# Sea State 4. Physics sections first, then the run's sim, clock and nodes. Variants (Table 1's modes,
+# the human-in-the-loop runs) name this file as their `base:` and give only their differences.
 #
 # Calibration (in-process runner, seed 1), all on the paper's timeline (ramp entry 6.7 s, deck exit 8.2 s
 # after release, both timed at the main axles): the takeoff run is the datasheet's constant-acceleration fit

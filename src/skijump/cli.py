@@ -1,11 +1,12 @@
 """``./skijump``: the project's one command-line tool.
 
     ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--key FILE] [--in-process]
-    ./skijump analyze BAG... --out DIR
-    ./skijump replay BAG [--rate K | --asap] [--topics T...]
+    ./skijump analyze BAG... --out DIR [--format png|pdf|svg] [--dpi N]
+    ./skijump export BAG [--format csv|parquet] [--out FILE]
+    ./skijump replay BAG [--rate K | --asap] [--topics T...] [--start S] [--end S] [--loop]
     ./skijump modes [--out DIR]
     ./skijump console pilot|lso [--domain-id N]
-    ./skijump bench lockstep | run
+    ./skijump bench lockstep | run | physics | replay | clock
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO
     ./skijump key FILE
@@ -20,6 +21,7 @@ code 2 for bad input, 1 for a failed run), never a traceback.
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 import time
 from pathlib import Path
@@ -54,22 +56,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         launcher.run()
         has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
     if has_recorder or args.in_process:
-        from skijump.tools.analysis import analyze
+        from skijump.tools.analysis import analyze, summary_preview
 
         rows = analyze([out / "bag"], out)
         print(f"[launch] figures in {out / 'figures'}, summary in {out / 'summary.md'}", flush=True)
         for row in rows:
-            print("[launch] " + ", ".join(f"{k}={_fmt(row.get(k))}" for k in SUMMARY_PREVIEW), flush=True)
+            print("[launch] " + summary_preview(row), flush=True)
     print(f"[launch] outputs in {out}", flush=True)
     return 0
-
-
-SUMMARY_PREVIEW = ("release_time_s", "ramp_entry_time_s", "ramp_exit_time_s", "exit_speed_deck_mps",
-                   "exit_airspeed_mps", "max_aoa_deg", "min_height_sea_m", "sink_below_lip_m")  # fmt: skip
-
-
-def _fmt(v: object) -> str:
-    return f"{v:.3f}" if isinstance(v, float) else str(v)
 
 
 def cmd_bag(args: argparse.Namespace) -> int:
@@ -135,6 +129,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from skijump.tools import bench_physics
 
         return bench_physics.main(args)
+    if args.what in ("replay", "clock"):
+        module = importlib.import_module(f"skijump.tools.bench_{args.what}")
+        return module.main(args, args.domain_id if args.domain_id is not None else default_domain())
     if args.what == "run":
         from skijump.tools import bench_run
 
@@ -151,10 +148,26 @@ def cmd_clock(args: argparse.Namespace) -> int:
         args.domain_id = default_domain()
     if args.action == "step" and (args.n is None or args.n < 1):
         raise ConfigError("n", "step needs a number of steps N >= 1")
+    if not 0.0 < args.timeout <= 600.0:
+        raise ConfigError("--timeout", f"{args.timeout:g} is out of range; allowed (0, 600] s")
     return clockctl.main(args)
 
 
-def build_parser() -> argparse.ArgumentParser:
+TOOL_COMMANDS = (  # name, module, argument adder, command function, help
+    ("analyze", "skijump.tools.analysis", "add_analyze_arguments", "cmd_analyze",
+     "the paper's figures and a summary table from one or more bags"),
+    ("export", "skijump.tools.export", "add_export_arguments", "cmd_export",
+     "a bag's time series as CSV or Parquet, units in the column names"),
+    ("replay", "skijump.tools.replay", "add_replay_arguments", "cmd_replay", "republish a bag's topics on ROS 2 with /clock"),
+    ("console", "skijump.consoles.cli", "add_console_arguments", "cmd_console",
+     "human-in-the-loop consoles: pilot (stick, throttle) or lso (LAUNCH/HOLD/ABORT)"),
+    ("modes", "skijump.tools.modes", "add_modes_arguments", "cmd_modes",
+     "run and compare Table 1's control modes B-, B+, C-, C+ (in-process)"),
+)
+
+
+def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
+    """The parser; with ``chosen``, only that command's module is imported for its arguments."""
     p = argparse.ArgumentParser(prog="skijump", description="Carrier-based aircraft ski-jump takeoff simulation (ROS 2 Jazzy).")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -170,25 +183,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
     run.set_defaults(func=cmd_run)
 
-    from skijump.tools import analysis, modes, replay
-
-    an = sub.add_parser("analyze", help="the paper's figures and a summary table from one or more bags")
-    analysis.add_analyze_arguments(an)
-    an.set_defaults(func=analysis.cmd_analyze)
-
-    rp = sub.add_parser("replay", help="republish a bag's topics on ROS 2 with /clock")
-    replay.add_replay_arguments(rp)
-    rp.set_defaults(func=replay.cmd_replay)
-
-    from skijump.consoles.cli import add_console_arguments, cmd_console
-
-    console = sub.add_parser("console", help="human-in-the-loop consoles: pilot (stick, throttle) or lso (LAUNCH/HOLD/ABORT)")
-    add_console_arguments(console)
-    console.set_defaults(func=cmd_console)
-
-    md = sub.add_parser("modes", help="run and compare Table 1's control modes B-, B+, C-, C+ (in-process)")
-    modes.add_modes_arguments(md)
-    md.set_defaults(func=modes.cmd_modes)
+    # commands whose arguments live in their (heavier) modules: imported only when that command is
+    # parsed, so that e.g. `./skijump clock status` does not load numpy and the analysis first
+    for name, module, add, func, text in TOOL_COMMANDS:
+        sp = sub.add_parser(name, help=text)
+        if chosen in (None, name):
+            mod = importlib.import_module(module)
+            getattr(mod, add)(sp)
+            sp.set_defaults(func=getattr(mod, func))
 
     bag = sub.add_parser("bag", help="inspect and verify a bag (info), or recover one its recorder left open into a new bag (recover)")
     bag.add_argument("action", choices=["info", "recover"])
@@ -214,16 +216,19 @@ def build_parser() -> argparse.ArgumentParser:
     clock.add_argument("action", choices=["pause", "resume", "step", "status"])
     clock.add_argument("n", nargs="?", type=int, help="for step: how many steps to run before pausing again")
     clock.add_argument("--domain-id", type=domain_id, help="ROS_DOMAIN_ID of the run (default: $ROS_DOMAIN_ID or 0)")
-    clock.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the clock (default 10)")
+    clock.add_argument("--timeout", type=float, default=3.0,
+                       help="seconds to wait for the clock, (0, 600] (default 3: a run's clock answers well within it)")
     clock.set_defaults(func=cmd_clock)
 
     bench = sub.add_parser("bench", help="benchmarks that print figures")
-    bench.add_argument("what", choices=["lockstep", "run", "physics"],
+    bench.add_argument("what", choices=["lockstep", "run", "physics", "replay", "clock"],
                        help="lockstep: steps/s with 1, 2, 4 participants vs an rclpy ping-pong; "
                        "run: the default scenario's real-time factor distributed and in-process; "
-                       "physics: the models alone in one process against JSBSim's F-16")
+                       "physics: the models alone in one process against JSBSim's F-16; "
+                       "replay: the replay's achieved rate at 1x, 4x, 10x, asap with a subscriber; "
+                       "clock: wall time of ./skijump clock commands during a paced run")
     bench.add_argument("scenario", nargs="?", type=Path, default=ROOT / "scenarios" / "paper_sea_state_4.yaml",
-                       help="for run and physics: the scenario (default scenarios/paper_sea_state_4.yaml)")
+                       help="for run, physics and replay: the scenario (default scenarios/paper_sea_state_4.yaml)")
     bench.add_argument("--steps", type=int, default=3000, help="lockstep steps per measurement (default 3000)")
     bench.add_argument("--seconds", type=float, default=3.0, help="ping-pong measurement time (default 3 s)")
     bench.add_argument("--domain-id", type=domain_id, default=None, help="ROS_DOMAIN_ID to use (default: $ROS_DOMAIN_ID or 0)")
@@ -232,7 +237,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    chosen = next((a for a in argv if not a.startswith("-")), None)
+    args = build_parser(chosen).parse_args(argv)
     try:
         return int(args.func(args))
     except ConfigError as exc:

@@ -114,7 +114,7 @@ def start_run(scenario: Path, out: Path, domain_id: int) -> tuple[subprocess.Pop
     # the launcher alone (./skijump run without its analysis step): every node its own process
     proc = subprocess.Popen([sys.executable, "-m", "skijump.tools.launcher", str(scenario), "--out", str(out),
                              "--domain-id", str(domain_id), "--key", str(run_key(out.parent))], env=env_for(domain_id),
-                            stdout=log.open("w"), stderr=subprocess.STDOUT)  # fmt: skip
+                            stdout=log.open("w"), stderr=subprocess.STDOUT)
     return proc, log
 
 
@@ -175,7 +175,7 @@ def test_launch_from_the_lso_console_releases_the_holdback(tmp_path: Path, domai
     proc, log = start_run(path, tmp_path / "run", domain_id)
     terminal.wait("the run with the LSO node listening, the aircraft ready, t_sim >= 1 s",
                   lambda s: "LSO node listening" in s and "ready YES" in s and "LSO MODEL advice" in s and sim_t(s) >= 1.0,
-                  proc)  # fmt: skip
+                  proc)
     terminal.keys("h")  # a person first confirms HOLD...
     terminal.wait("HOLD sent", lambda s: "SENT      HOLD" in s, proc)
     time.sleep(0.5)
@@ -248,7 +248,7 @@ def replay_pitch(scenario, pilots: list, commands: list) -> list[float]:
 
     pitch: list[float] = []
     steppers = (CarrierStepper(scenario), AirwakeStepper(scenario), Recorded(pilots, False), Recorded(commands, True),
-                AircraftStepper(scenario))  # fmt: skip
+                AircraftStepper(scenario))
     schedule(dt, len(pilots), lambda k, out: pitch.append(float(out.aircraft.euler_I[1])), steppers)
     return pitch
 
@@ -257,12 +257,12 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     path = scenario_file(tmp_path, "human_pilot", 5.0)
     terminal.start(console("pilot", domain_id, "--dead-zone", "0.1", "--axis-pitch", "1"), console_env(domain_id, tmp_path))
     joy = subprocess.Popen([sys.executable, "-c", JOY_DRIVER, "0.0", "0.73"], env=env_for(domain_id), text=True,
-                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
+                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     proc, log = start_run(path, tmp_path / "run", domain_id)
     started = "the run with the pilot node listening, the pre-pull stick in use, t_sim >= 1 s"
     terminal.wait(started, lambda s: "pilot node listening" in s and "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
     t_key_wall = time.time_ns()
-    terminal.keys(*["Down"] * 5, *["s"] * 5)  # ten presses of "stick aft": -0.60 -> +0.40
+    terminal.keys(*["NPage"] * 5, *["]"] * 5)  # ten presses of "trim aft": -0.60 -> +0.40
     screen = terminal.wait("the key input in use", lambda s: "IN USE    stick pitch +0.40" in s and "(human)" in s, proc)
     t_key_sim = sim_t(screen)
     terminal.wait("1.2 s of sim after the key input", lambda s: sim_t(s) >= t_key_sim + 1.2, proc)
@@ -283,11 +283,11 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     assert all(p.source == HUMAN for p in msgs)
     stick = [p.stick_pitch for p in msgs]
     received = [ns(p.received) for p in msgs]
-    # key presses arrive one by one: the run may use intermediate stick positions, in 0.1 steps
+    # trim key presses arrive one by one: the run may use intermediate stick positions, in 0.1 steps
     k_key = next(k for k, s in enumerate(stick) if s != stick[0])
     k_joy = next(k for k, s in enumerate(stick) if abs(s + 0.7) < 1e-6)  # Joy axes are float32 (6e-8)
     assert stick[0] == scenario.pilot.pre_pull_stick and received[:k_key] == [0] * k_key
-    assert abs(stick[k_joy - 1] - 0.4) < 1e-12  # ten key steps of 0.1 from -0.6 (float sums: 1e-12)
+    assert abs(stick[k_joy - 1] - 0.4) < 1e-12  # ten trim steps of 0.1 from -0.6 (float sums: 1e-12)
     assert all(s == stick[k_joy] for s in stick[k_joy:])  # held to the end
     assert all(abs(round((s - stick[0]) / 0.1) * 0.1 - (s - stick[0])) < 1e-12 for s in stick[:k_joy])
     assert t_key_wall <= received[k_key] <= received[k_joy - 1] < t_joy_wall <= received[k_joy]
@@ -303,7 +303,7 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
     # within a second (elevator moment against the struts); without the input the difference is exactly 0.
     no_key = replay_pitch(scenario, [dataclass_replace(p, stick_pitch=stick[0]) for p in pilots[: k_joy + 1]], commands)
     no_joy = replay_pitch(scenario, [p if k < k_joy else dataclass_replace(p, stick_pitch=stick[k_joy - 1])
-                                     for k, p in enumerate(pilots)], commands)  # fmt: skip
+                                     for k, p in enumerate(pilots)], commands)
     d_key = [math.degrees(a - b) for a, b in zip(recorded, no_key, strict=False)]  # steps 0..k_joy + 1
     d_joy = [math.degrees(a - b) for a, b in zip(recorded, no_joy, strict=True)]
     # causal: no effect before the input (the state of step k + 1 is the first the input of step k moves)
@@ -317,3 +317,60 @@ def dataclass_replace(obj, **changes):
     import dataclasses
 
     return dataclasses.replace(obj, **changes)
+
+
+# -- consoles quit cleanly, also after the run, and show the run's state --------------------------------------
+EXITED = re.compile(r"console exited with (\d+)")
+
+
+def exit_status(terminal: Terminal) -> int:
+    screen = terminal.wait("the console's exit", lambda s: EXITED.search(s) is not None)
+    assert "terminate called" not in screen and "Traceback" not in screen, screen
+    return int(EXITED.search(screen).group(1))
+
+
+def test_lso_console_shows_the_run_end_and_its_outcome_then_quits_cleanly_on_q(
+    tmp_path: Path, domain_id: int, terminal: Terminal
+) -> None:
+    path = scenario_file(tmp_path, "human_lso", 2.0)
+    terminal.start(console("lso", domain_id), env_for(domain_id))
+    terminal.wait("the run's state before the run", lambda s: "RUN       waiting for the simulation" in s)
+    proc, log = start_run(path, tmp_path / "run", domain_id)
+    terminal.wait("the run running", lambda s: "RUN       running" in s, proc)
+    finish_run(proc, log)
+    # nobody said LAUNCH: the run ends with the aircraft on the holdback, and the console says so
+    screen = terminal.wait("the run's end", lambda s: "RUN       ENDED" in s and "link: LSO node gone" in s)
+    assert "RUN       ENDED: no launch (the holdback was never released)" in screen and "clock: finished" in screen
+    terminal.keys("q")
+    assert exit_status(terminal) == 0
+
+
+@pytest.mark.parametrize("which", ["pilot", "lso"])
+def test_console_quits_cleanly_on_ctrl_c_with_no_run(which: str, tmp_path: Path, domain_id: int, terminal: Terminal) -> None:
+    terminal.start(console(which, domain_id), env_for(domain_id))
+    terminal.wait("the console's screen", lambda s: "RUN       waiting for the simulation" in s)
+    terminal.keys("C-c")
+    assert exit_status(terminal) == 0
+
+
+def test_holding_a_key_deflects_the_stick_and_releasing_it_returns_to_the_trim(
+    tmp_path: Path, domain_id: int, terminal: Terminal
+) -> None:
+    path = scenario_file(tmp_path, "human_pilot", 5.0)
+    terminal.start(console("pilot", domain_id, "--stick-rate", "1.5"), env_for(domain_id))
+    proc, log = start_run(path, tmp_path / "run", domain_id)
+    terminal.wait("the run with the pre-pull stick in use", lambda s: "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
+    t_end = time.monotonic() + 0.8
+    while time.monotonic() < t_end:  # "Down" held: the press, then a terminal's auto-repeat at ~30 Hz
+        terminal.keys("Down")
+        time.sleep(1 / 30)
+    terminal.wait("the stick back at the trim", lambda s: "CONSOLE   stick pitch -0.60" in s, proc)
+    finish_run(proc, log)
+
+    bag = open_bag(tmp_path / "run" / "bag")
+    stick = [bag.decode(m).stick_pitch for m in bag.messages(["/pilot/input"])]
+    # held >= 0.8 s at 1.5 per s: >= 1.2 of travel from -0.6, clamped at +1.0 (full aft); a loaded machine
+    # may let a repeat come late and the stick start back early, so ask for half of it
+    assert max(stick) >= -0.6 + 0.6 and max(stick) <= 1.0
+    assert stick[0] == -0.6 and stick[-1] == -0.6  # from the trim (the pre-pull), back to exactly it
+    assert min(stick) == -0.6  # never past the trim on the way back

@@ -51,10 +51,17 @@ def _same(a, b) -> bool:
     return math.isclose(a, b, rel_tol=REL, abs_tol=ABS)
 
 
+# columns renamed since the fixture was recorded (the summary's one time base: times after the release)
+RENAMED = {"end_time_s": ("end_after_release_s", lambda b: b["end_time_s"] - b["release_time_s"])}
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_summary_equals_the_pure_python_kernel(results, name):
     row, _ = results[name]
-    before = FIXTURE[name]["summary"]
+    before = dict(FIXTURE[name]["summary"])
+    for old, (new, value) in RENAMED.items():
+        before[new] = value(before)
+        del before[old]
     diff = {k: (before[k], row[k]) for k in before if not _same(before[k], row[k])}
     assert not diff
 

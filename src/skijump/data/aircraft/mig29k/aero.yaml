@@ -1,6 +1,6 @@
 title: MiG-29K aerodynamic coefficients - the Su-33 set of data/aircraft/su33 (TsAGI integral layout of the same class)
 sources:
-  datasheet: /work/shared/reference/physics-datasheet.md section 1.3 (and 1.1 for the Su-33 increments)
+  datasheet: docs/physics-datasheet.md section 1.3 (and 1.1 for the Su-33 increments)
   f14: "FGMEMBERS/f-14b:f-14b.xml (R. Harrison), aero from AFWAL-TR-80-3141 Parts I & III; beta = 0 column"
   dcs: "Quaggles/dcs-lua-datamine:_G/db/Units/Planes/Plane/Su-33.lua (cx_gear, cx_flap, cy_flap)"
 notes: >

@@ -1,7 +1,7 @@
 title: Default motion of INS Vikramaditya - the sea of the paper's example (Sea State 4), 12.86 m/s
 sources:
   paper: Wang, Wang & Qu, Chinese Journal of Aeronautics 26(1) 2013, section 6.1
-  datasheet: /work/shared/reference/physics-datasheet.md section 4 (Bales table, ITTC spectrum, closed-form RAOs)
+  datasheet: docs/physics-datasheet.md section 4 (Bales table, ITTC spectrum, closed-form RAOs)
 notes: >
   The Kuznetsov file's sea and ship speed (25 kn, within the ship's 30 kn); the response is this hull's
   (hull.yaml). The Kuznetsov notes:
