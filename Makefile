@@ -19,7 +19,7 @@ test: setup system-tools
 	@set +u; source setup/env.sh && python -m pytest -q -rs -p no:cacheprovider tests
 
 lint: setup
-	@set +u; source setup/env.sh && ruff check src tests
+	@set +u; source setup/env.sh && ruff check src tests && mypy
 
 bench: setup
 	./skijump bench lockstep

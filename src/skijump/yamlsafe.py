@@ -54,7 +54,7 @@ def _where(mark: Any) -> str:
     return f"line {mark.line + 1}, column {mark.column + 1}" if mark is not None else "an unknown position"
 
 
-class _Rules:
+class _Rules(Any):  # a mixin over PyYAML's composer and safe constructor
     """The refusals, on top of a parser, PyYAML's composer and its safe constructor."""
 
     _depth = 0

@@ -22,7 +22,7 @@ from rosrun import env_for, write_scenario
 from skijump.nodes.convert import command_from_msg, pilot_from_msg
 from skijump.sim.human import HeldPilotInput
 from skijump.sim.lockstep import dt_to_ns, step_count
-from skijump.sim.scenario import validate_scenario
+from skijump.sim.scenario import scenario_document, validate_scenario
 from skijump.sim.schedule import schedule
 from skijump.sim.steppers import AircraftStepper, AirwakeStepper, CarrierStepper
 from skijump.tools.bag import open_bag
@@ -88,7 +88,7 @@ def terminal(tmp_path: Path, domain_id: int):
 
 
 def scenario_file(tmp_path: Path, name: str, end_time_s: float, **changes) -> Path:
-    doc = yaml.safe_load((ROOT / "scenarios" / f"{name}.yaml").read_text())
+    doc = scenario_document(ROOT / "scenarios" / f"{name}.yaml")
     doc["sim"]["end_time_s"] = end_time_s
     for key, value in changes.items():
         doc[key] = value

@@ -17,7 +17,7 @@ from netns import bag_messages, launcher_cmd, paper_doc
 from rosrun import env_for, write_scenario
 from test_faults import Run
 
-from skijump.sim.scenario import validate_scenario
+from skijump.sim.scenario import scenario_document, validate_scenario
 from skijump.tools.bag import open_bag
 from skijump.tools.inprocess import run_in_process
 
@@ -219,7 +219,7 @@ print(f"intruder: sent {sent} LAUNCH", flush=True)
 
 
 def test_a_console_without_the_run_key_cannot_launch(tmp_path: Path, domain_id: int) -> None:
-    doc = yaml.safe_load((Path(__file__).resolve().parents[2] / "scenarios" / "human_lso.yaml").read_text(encoding="utf-8"))
+    doc = scenario_document(Path(__file__).resolve().parents[2] / "scenarios" / "human_lso.yaml")
     doc["sim"]["end_time_s"] = 3.0
     scenario = write_scenario(tmp_path / "s.yaml", doc)
     run = Run(scenario, tmp_path / "out", domain_id)

@@ -16,6 +16,7 @@ import argparse
 import os
 import time
 from pathlib import Path
+from typing import Any
 
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
@@ -53,7 +54,7 @@ class ClockNode(Node):
         self._t_created = time.monotonic()
         self._t_start: float | None = None  # wall time of tick 0
         self._t_tick = 0.0  # wall time the current tick went out
-        self._pace_timer = None
+        self._pace_timer: Any = None
         self._last_progress = 0.0
         self.signer = Signer(key_from_env(), new_run_id())
         self.scenario_hash = scenario_hash(scenario_text(scenario))

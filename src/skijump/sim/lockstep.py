@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 from skijump.errors import LockstepError
 
@@ -147,7 +148,7 @@ class StepGate:
     inputs: dict[str, tuple[int, bool]] = field(default_factory=dict)  # name -> (lag, on_final)
     last_step: int = -1
     tick: tuple[int, int, bool] | None = None  # (step, time_ns, final)
-    held: dict[str, dict[int, object]] = field(default_factory=dict)
+    held: dict[str, dict[int, Any]] = field(default_factory=dict)
     extra: Callable[[int, bool], bool] | None = None
 
     def declare(self, name: str, lag: int = 0, on_final: bool = False) -> None:

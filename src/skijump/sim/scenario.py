@@ -154,7 +154,14 @@ def validate_scenario(doc: Any, source: str = "scenario") -> Config:
 def load_scenario(path: str | Path) -> Config:
     """Read and validate a scenario file (with its ``base:`` scenarios, see :func:`resolve_base`)."""
     p = Path(path)
-    return validate_scenario(resolve_base(load_yaml(p, "scenario"), p), str(p))
+    return validate_scenario(scenario_document(p), str(p))
+
+
+def scenario_document(path: str | Path) -> Any:
+    """The parsed scenario file with its ``base:`` scenarios merged in, not yet validated (a document
+    to edit, e.g. in tests, before :func:`validate_scenario`)."""
+    p = Path(path)
+    return resolve_base(load_yaml(p, "scenario"), p)
 
 
 MAX_BASE_DEPTH = 8

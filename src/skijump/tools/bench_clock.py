@@ -36,6 +36,7 @@ def main(args: argparse.Namespace, domain: int) -> int:
                                 "--domain-id", str(domain)], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                text=True)
         try:
+            assert run.stdout is not None  # PIPE
             for line in run.stdout:  # until the first tick
                 if "starting" in line:
                     break

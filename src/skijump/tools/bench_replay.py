@@ -60,6 +60,7 @@ def main(args: argparse.Namespace, domain: int) -> int:
         for rate in RATES:
             sink = subprocess.Popen([sys.executable, "-c", COUNTER, json.dumps(bag.topics), str(total)], env=env,
                                     stdout=subprocess.PIPE, text=True)
+            assert sink.stdout is not None  # PIPE
             sink.stdout.readline()  # "ready"
             stats = replay(bag_path, rate, None, domain, wait_s=30.0, wait_all=True, log=lambda _t: None)
             received = int(sink.stdout.readline() or 0)

@@ -121,12 +121,12 @@ def _airwake(deck: Deck, carrier: CarrierMotion, airwake: Airwake, duration: flo
     ax.grid(True, alpha=0.4)
     ax.legend(fontsize=7, ncol=4)
     t = np.linspace(0.0, duration, int(duration * 10) + 1)
-    series = []
+    samples = []
     for tk in t:
         c = carrier.state(tk)
         p = c.position_I + c.R_IS @ np.array([deck.lip_x + 10.0, 0.0, deck.lip_z - 2.0])
-        series.append(airwake.wind(tk, p, c).total_I)
-    series = np.array(series)
+        samples.append(airwake.wind(tk, p, c).total_I)
+    series = np.array(samples)
     for j, lab in enumerate(("x_I", "y_I", "up")):
         at.plot(t, -series[:, 2] if lab == "up" else series[:, j], label=lab)
     at.set_xlabel("t (s)")

@@ -72,7 +72,7 @@ class PauseKeys(contextlib.AbstractContextManager):
     def __init__(self, enabled: bool = True) -> None:
         tty_in = enabled and sys.stdin is not None and sys.stdin.isatty()
         self.fd = sys.stdin.fileno() if tty_in else None
-        self._saved = None
+        self._saved: Any = None
 
     def __enter__(self) -> PauseKeys:
         if self.fd is not None:
@@ -84,7 +84,7 @@ class PauseKeys(contextlib.AbstractContextManager):
         return self
 
     def __exit__(self, *exc: object) -> None:
-        if self._saved is not None:
+        if self._saved is not None and self.fd is not None:
             import termios
 
             termios.tcsetattr(self.fd, termios.TCSADRAIN, self._saved)
