@@ -37,7 +37,7 @@ def main(args: argparse.Namespace, domain: int) -> int:
                                text=True)
         try:
             for line in run.stdout:  # until the first tick
-                if "starting" in line:
+                if "all participants registered" in line:
                     break
             walls: dict[str, list[float]] = {}
             failed: list[str] = []
