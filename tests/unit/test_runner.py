@@ -67,7 +67,7 @@ def lip_height(r) -> float:
 
 def test_paper_timeline(default, modes):
     for r in (default, *modes.values()):
-        # paper section 6.1: ramp entry 6.7 s, deck exit 8.2 s after release; brief tolerance 0.4 s
+        # paper section 6.1: ramp entry 6.7 s, deck exit 8.2 s after release; tolerance 0.4 s (the calibration's stated accuracy of the timeline)
         assert r.since_release("ramp_entry") == pytest.approx(6.7, abs=0.4)
         assert r.since_release("ramp_exit") == pytest.approx(8.2, abs=0.4)
         # datasheet 7: Kuznetsov clearance speed 120-140 km/h (33-39 m/s) deck-relative, constant-acceleration

@@ -31,7 +31,7 @@ def test_trimmed_holdback_stays_at_rest(setup):
         sim.advance(0.01, still, (0.0, 0.0, 0.0), 1.0, -0.6, 0.0, False)
     out = ac.Diagnostics.of(sim.diag, model.n_legs)
     acc = [*out.acc_S, *out.domega, *out.sdd]
-    assert max(abs(a) for a in acc) < 1e-6  # the brief's criterion (m/s^2, rad/s^2)
+    assert max(abs(a) for a in acc) < 1e-6  # trimmed: every acceleration below 1e-6 (m/s^2, rad/s^2), trim.RESIDUAL_TOL
     assert max(abs(a - b) for a, b in zip(sim.y, y0)) < 1e-6
     assert out.thrust > 190e3  # really at full afterburner
     # the nose strut is compressed by the restraint's nose-down moment, more than without thrust

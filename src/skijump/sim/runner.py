@@ -4,7 +4,7 @@
 from t = 0 to ``sim.end_time_s`` (or until a wheel reaches the sea), and returns a :class:`RunResult`
 with the time histories the paper plots (its Figs. 5-13; Figs. 14-18 compare several runs) and the
 events. ``scenario_from_sections`` builds a scenario object from plain dicts of the model sections
-(validated with each module's SPEC) for tests and batch runs; the lead's scenario loader gives the
+(validated with each module's SPEC) for tests and batch runs; the scenario loader (skijump.sim.scenario) gives the
 same attributes.
 """
 
