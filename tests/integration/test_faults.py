@@ -139,7 +139,11 @@ def test_sigkill_of_a_node_ends_the_run_naming_it_and_leaves_a_readable_incomple
     finally:
         run.kill()
     assert code == 1, run.text[-3000:]
-    assert shm and sorted(f for f in shm if os.path.exists(f)) == []  # the launcher removed what the killed node made
+    # the launcher removed what the killed node made, but for a file another live process (another
+    # run on the machine: Fast DDS port files are shared) uses
+    from skijump.tools.shm import in_use
+
+    assert shm and sorted(f for f in shm if os.path.exists(f) and Path(f).name not in in_use()) == []
     who = "clock" if kind == "clock" else f"node {kind}"
     assert f"{who} was killed by SIGKILL" in run.err, run.err
     assert "Traceback" not in run.text
@@ -152,8 +156,8 @@ def test_sigkill_of_a_node_ends_the_run_naming_it_and_leaves_a_readable_incomple
     if kind == "recorder":  # it could not close its bag: the launcher recovered it
         assert "recorder recorder was killed by SIGKILL; bag recovered" in bag.end_reason
         assert "recovered" in run.text
-    else:  # the recorder closed it on the launcher's SIGINT
-        assert bag.end_reason == "interrupted by SIGINT"
+    else:  # the recorder closed it on the launcher's SIGINT, or on the clock's report of it, whichever came first
+        assert bag.end_reason in ("interrupted by SIGINT", "failed: the clock reports a failed run: interrupted by SIGINT"), bag.end_reason
     last = assert_prefix_of_reference(bag_messages(bag.path), reference)
     # the recorder writes step k before acknowledging it; a SIGKILLed one keeps its flushed chunks
     # (every 10 steps): at least steps up to 20 were on the file when step 30 was ticked
@@ -282,11 +286,13 @@ def test_a_run_that_failed_closes_its_bag_incomplete_with_the_failure(tmp_path: 
 
 
 @pytest.fixture
-def small_disk(tmp_path: Path):
-    """A 1 MiB tmpfs (the paper scenario's bag grows ~0.2 MB per simulated second)."""
+def small_disk(tmp_path: Path, request: pytest.FixtureRequest):
+    """A small tmpfs: 1 MiB (the paper scenario's bag grows ~0.2 MB per simulated second), or the
+    size the test names with ``@pytest.mark.parametrize("small_disk", [...], indirect=True)``."""
+    size = getattr(request, "param", "1m")
     mnt = tmp_path / "small"
     mnt.mkdir()
-    res = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", str(mnt)], capture_output=True, text=True)
+    res = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(mnt)], capture_output=True, text=True)
     if res.returncode != 0:
         pytest.skip(f"cannot mount a tmpfs to fill (needs root and mount(8)): {res.stderr.strip()}")
     try:
@@ -315,8 +321,9 @@ def test_a_full_disk_ends_the_run_in_one_line_and_leaves_a_recoverable_bag(
     assert n > 0 and assert_prefix_of_reference(bag_messages(dest), reference) >= 100  # 1 MiB holds > 1 s
 
 
+@pytest.mark.parametrize("small_disk", ["600k"], indirect=True)  # the 2 s bag takes 423 KiB, its figures 367 KiB
 def test_a_disk_too_small_for_the_figures_gives_one_line_and_no_traceback(small_disk: Path, tmp_path: Path) -> None:
-    scenario = write_scenario(tmp_path / "s.yaml", paper_doc(2.0))  # a 0.4 MB bag: room for it, not for 9 figures
+    scenario = write_scenario(tmp_path / "s.yaml", paper_doc(2.0))  # room for the bag, not for 9 figures
     out = small_disk / "run"
     res = subprocess.run([sys.executable, "-m", "skijump.cli", "run", str(scenario), "--in-process", "--out", str(out)],
                          capture_output=True, text=True, timeout=180)  # fmt: skip
