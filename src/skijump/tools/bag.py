@@ -420,9 +420,11 @@ def recover_bag(path: Path, reason: str, dest: Path | None = None) -> tuple[Path
 
 def main(argv: Sequence[str] | None = None) -> int:
     """``python -m skijump.tools.bag recover BAG [--out DEST]``: the same as ``./skijump bag recover``."""
+    import sys
+
     from skijump.cli import main as cli_main
 
-    return cli_main(["bag", *(argv if argv is not None else __import__("sys").argv[1:])])
+    return cli_main(["bag", *(argv if argv is not None else sys.argv[1:])])
 
 
 if __name__ == "__main__":

@@ -250,8 +250,12 @@ class Launcher:
         if not self.whole:
             return None
         path = self.out / "run.key"
-        path.unlink(missing_ok=True)  # a previous attempt's (no bag was written with it)
-        return write_key(path)
+        try:
+            path.unlink(missing_ok=True)  # a previous attempt's (no bag was written with it)
+            return write_key(path)
+        except OSError as exc:
+            path.unlink(missing_ok=True)
+            raise LaunchError(f"cannot write the run key {path}: {exc.strerror or exc}") from None
 
     def _recover_bags(self) -> None:
         """A recorder that died without closing its bag (SIGKILL) left a truncated file: keep it as
@@ -358,6 +362,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SkijumpError as exc:
         print(f"launch: error: {exc}", file=sys.stderr)
         return 2 if isinstance(exc, ConfigError) else 1
+    except OSError as exc:  # a full disk or another I/O fault of the launcher's own files
+        print(f"launch: error: {exc.filename + ': ' if exc.filename else ''}{exc.strerror or exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":
