@@ -36,11 +36,13 @@ def net() -> TestNet:
 
 
 def run_on_hosts(net: TestNet, scenario: Path, out: Path, domain_id: int, layout: dict, network: bool = True,
-                 peers: dict | None = None) -> dict[int, str]:  # fmt: skip
-    """Start each host's launcher on its subset, wait for all; returns each host's output."""
+                 peers: dict | None = None, key: Path | None = None) -> dict[int, str]:  # fmt: skip
+    """Start each host's launcher on its subset (with the shared run key ``key``, if given), wait
+    for all; returns each host's output."""
     procs = {}
     for host, names in layout.items():
         cmd = launcher_cmd(scenario, out / f"h{host}", domain_id, names, network, (peers or {}).get(host, ()))
+        cmd += ["--key", str(key)] if key is not None else []
         procs[host] = net.popen(host, cmd, netns_env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     texts = {}
     deadline = time.monotonic() + RUN_TIMEOUT_S
@@ -69,9 +71,13 @@ def test_physics_run_over_three_hosts_equals_the_single_host_run_with_and_withou
     # message for message and byte for byte (tests/integration/test_distributed.py)
     reference = bag_messages(run_in_process_bag(doc, tmp_path / "inproc"))
 
+    from skijump.nodes.auth import write_key
+
+    key = write_key(tmp_path / "run.key")  # one key for the three hosts: every message authenticated
     before = {h: net.link_bytes(h) for h in LAYOUT}
-    texts = run_on_hosts(net, scenario, tmp_path / "clean", domain_id, LAYOUT)
+    texts = run_on_hosts(net, scenario, tmp_path / "clean", domain_id, LAYOUT, key=key)
     after = {h: net.link_bytes(h) for h in LAYOUT}
+    assert "authenticated with the run key" in texts[1] and not any("no run key" in t for t in texts.values())
     assert "Fast DDS profile" in texts[1] and "fastdds_network.xml" in texts[1]
     bag = open_bag(tmp_path / "clean" / "h1" / "bag")
     assert bag.complete
@@ -90,7 +96,7 @@ def test_physics_run_over_three_hosts_equals_the_single_host_run_with_and_withou
 
     # 5 % of the RTPS datagrams (the domain's UDP ports) crossing the bridge are dropped, on every link
     net.add_loss(5, rtps_ports(domain_id))
-    texts = run_on_hosts(net, scenario, tmp_path / "lossy", domain_id, LAYOUT)
+    texts = run_on_hosts(net, scenario, tmp_path / "lossy", domain_id, LAYOUT, key=key)
     seen, dropped = net.loss_counters()
     assert dropped > 0.02 * seen and seen > 1000, (seen, dropped)  # loss really injected (~5 %)
     assert bag_messages(tmp_path / "lossy" / "h1" / "bag") == reference  # identical results ...
