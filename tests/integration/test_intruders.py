@@ -66,8 +66,12 @@ client = node.create_client(Register, T.REGISTER)
 assert client.wait_for_service(timeout_sec=30)
 req = Register.Request(participant=sys.argv[1], scenario_hash=scenario_hash(scenario_text(load_scenario(sys.argv[2]))),
                        instance="intruder", proof="f" * 64)
-future = client.call_async(req)
-rclpy.spin_until_future_complete(node, future, timeout_sec=30)
+for _ in range(30):  # a reply can be lost while the client's reply reader is discovered: ask again
+    future = client.call_async(req)
+    rclpy.spin_until_future_complete(node, future, timeout_sec=1.0)
+    if future.done():
+        break
+    client.remove_pending_request(future)
 print(f"intruder: accepted={future.result().accepted} message={future.result().message}", flush=True)
 """
 
@@ -107,18 +111,31 @@ def test_forged_messages_without_the_key_change_nothing_and_are_counted(tmp_path
 
 
 def test_a_fake_participant_without_the_key_is_refused_and_the_run_goes_on(tmp_path: Path, domain_id: int) -> None:
-    doc = paper_doc(2.0)
-    scenario = write_scenario(tmp_path / "s.yaml", doc)
-    fake = intruder(REGISTRAR, domain_id, "lso", str(scenario))  # before the run: it may come first
+    """While the clock waits for the LSO, a fake LSO (the right name and scenario hash, no key)
+    registers first: refused; then the real LSO joins and the run completes."""
+    from skijump.nodes.auth import KEY_ENV, write_key
+
+    scenario = write_scenario(tmp_path / "s.yaml", paper_doc(2.0, discovery_timeout_s=60.0))
+    key = write_key(tmp_path / "run.key")
+    only = ["clock", "carrier", "airwake", "aircraft", "pilot", "recorder"]
+    launcher = Lines(subprocess.Popen([*launcher_cmd(scenario, tmp_path / "out", domain_id, only=only), "--key", str(key)],
+                                      env=env_for(domain_id), text=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT))  # fmt: skip
+    lso = None
     try:
-        run = Run(scenario, tmp_path / "out", domain_id)
-        said = fake.communicate(timeout=60)[0]
-        code = run.finish(timeout=200)
+        launcher.wait_for("[clock] [INFO] registered recorder")
+        said = subprocess.run([sys.executable, "-c", REGISTRAR, "lso", str(scenario)], env=env_for(domain_id),
+                              capture_output=True, text=True, timeout=90).stdout  # fmt: skip
+        assert "intruder: accepted=False message='lso' did not prove knowledge of the run key" in said, said
+        lso = subprocess.Popen([sys.executable, "-m", "skijump.nodes.lso", "--scenario", str(scenario), "--name", "lso"],
+                               env={**env_for(domain_id), KEY_ENV: str(key)}, text=True,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT)  # fmt: skip
+        assert launcher.proc.wait(timeout=200) == 0, launcher.text[-3000:]
+        assert lso.wait(timeout=60) == 0
     finally:
-        fake.kill()
-    assert "intruder: accepted=False message='lso' did not prove knowledge of the run key" in said, said
-    assert code == 0, run.text[-3000:]
-    assert "refused lso: 'lso' did not prove knowledge of the run key" in run.text
+        for proc in (launcher.proc, lso):
+            if proc is not None:
+                proc.kill()
+    assert "refused lso: 'lso' did not prove knowledge of the run key" in launcher.text
     assert open_bag(tmp_path / "out" / "bag").complete
 
 
@@ -178,7 +195,7 @@ class Lines:
 
 
 def test_a_second_launcher_on_the_domain_is_refused_and_the_first_run_is_untouched(tmp_path: Path, domain_id: int) -> None:
-    doc = paper_doc(6.0, progress_period_s=0.1)
+    doc = paper_doc(8.0, mode="paced", rate=1.0, progress_period_s=0.1)  # 8 s of wall time: the second comes well within
     scenario = write_scenario(tmp_path / "s.yaml", doc)
     first = Run(scenario, tmp_path / "a", domain_id)
     try:
@@ -190,7 +207,8 @@ def test_a_second_launcher_on_the_domain_is_refused_and_the_first_run_is_untouch
     finally:
         first.kill()
     assert second.returncode == 1, second.stdout[-3000:]
-    assert f"domain {domain_id} already has a run in progress (id {run_id})" in second.stderr, second.stderr
+    # said by its own clock, or by the first run's clock refusing its nodes, whichever comes first
+    assert f"domain {domain_id} already has a run in progress (id {run_id}" in second.stderr, second.stderr
     assert code == 0, first.text[-3000:]
     bag = open_bag(tmp_path / "a" / "bag")
     assert bag.complete and bag_messages(bag.path) == reference_of(doc, tmp_path / "ref")

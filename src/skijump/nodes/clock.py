@@ -125,6 +125,9 @@ class ClockNode(Node):
     def _admit(self, req: Register.Request) -> tuple[bool, str]:
         """Whether a registration request is this run's (the key, the scenario, one process per name)."""
         name, key = req.participant, self.signer.key
+        if self.core.step >= 0 and self.instances.get(name) != req.instance:  # a node of another run
+            return False, (f"domain {self.domain_id} already has a run in progress (id {self.signer.run_id}, at step "
+                           f"{self.core.step}); {short(name)!r} cannot join it")  # fmt: skip
         if key is not None and not verify(proof(key, name, req.scenario_hash, req.instance), req.proof):
             return False, f"{short(name)!r} did not prove knowledge of the run key (start it with the run's --key FILE)"
         if req.scenario_hash != self.scenario_hash:
