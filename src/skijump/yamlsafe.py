@@ -32,7 +32,7 @@ from yaml.reader import Reader, ReaderError
 from yaml.resolver import BaseResolver
 from yaml.scanner import Scanner
 
-MAX_BYTES = 128 * 1024  # scenarios are ~4 kB; the worst 128 KiB document loads in ~0.35 s
+MAX_BYTES = 64 * 1024  # scenarios are ~4 kB; the worst 64 KiB document loads in ~0.2 s (idle machine)
 MAX_DEPTH = 16  # the scenario schema needs 6 levels (aircraft.gear.main.field.{value}: list)
 MAX_DIGITS = 40  # an integer longer than this is no parameter (Python refuses > 4300 digits anyway)
 ECHO = 60  # at most this many characters of input quoted in an error

@@ -270,10 +270,10 @@ HOSTILE = {
     "100-deep block nesting": ("".join("  " * i + f"k{i}:\n" for i in range(100)).encode(), "is nested deeper than 16 levels"),
     "python tag": (b'name: !!python/object/apply:os.system ["true"]\n', "has the tag tag:yaml.org,2002:python/object/apply"),
     "set tag": (b"nodes: !!set {a, b}\n", "has the tag tag:yaml.org,2002:set"),
-    "over the size limit": (b"nodes:\n" + b"  - 1\n" * 30_000, "is larger than 128 KiB"),
-    "100 kB name": (("name: " + "x" * 100_000 + "\n").encode(), "is not a valid node name"),
-    "100 kB key": (("x" * 100_000 + ": 1\n").encode(), "is not valid YAML at line 1"),
-    "100 kB number": (BASE_TEXT.replace("seed: 1", "seed: " + "9" * 100_000).encode(), "has an integer of 100000 digits at line"),
+    "over the size limit": (b"nodes:\n" + b"  - 1\n" * 12_000, "is larger than 64 KiB"),
+    "50 kB name": (("name: " + "x" * 50_000 + "\n").encode(), "is not a valid node name"),
+    "50 kB key": (("x" * 50_000 + ": 1\n").encode(), "is not valid YAML at line 1"),
+    "50 kB number": (BASE_TEXT.replace("seed: 1", "seed: " + "9" * 50_000).encode(), "has an integer of 50000 digits at line"),
 }
 
 
@@ -291,7 +291,7 @@ def test_a_50_mb_file_is_refused_by_its_size_without_being_read(tmp_path: Path) 
     path = tmp_path / "huge.yaml"
     with path.open("wb") as f:  # sparse: 50 MB long, nothing written (reading it all would take seconds)
         f.truncate(50 * 1024 * 1024)
-    assert "is larger than 128 KiB" in refusal(path)
+    assert "is larger than 64 KiB" in refusal(path)
 
 
 def test_fifos_devices_and_directories_are_refused_without_blocking(tmp_path: Path) -> None:

@@ -43,6 +43,7 @@ from skijump.yamlsafe import YamlRefused, read_yaml, short
 ROOT = Path(__file__).resolve().parents[3]
 MSG_DIR = ROOT / "msgs" / "skijump_interfaces" / "msg"
 STORAGES = ("mcap", "sqlite3")
+METADATA_LIMIT = 1024 * 1024  # a run's metadata.yaml is ~12 kB (the scenario included)
 
 # topic -> message type recorded by every run (names as in skijump.nodes.topics)
 RECORDED_TOPICS: dict[str, str] = {
@@ -323,7 +324,7 @@ def open_bag(path: Path, damaged_ok: bool = False) -> Bag:
             )
         raise BagError(f"{path} is not a rosbag2 bag (no metadata.yaml)")
     try:
-        meta = read_yaml(path / "metadata.yaml")
+        meta = read_yaml(path / "metadata.yaml", METADATA_LIMIT)
         info = meta["rosbag2_bagfile_information"]
         custom = dict(info.get("custom_data") or {})
         files = [path / str(f) for f in info.get("relative_file_paths") or ()]
