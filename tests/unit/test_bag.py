@@ -166,9 +166,12 @@ def _rewrite_types(src: Path, dst: Path, topic: str, msgtype: str, msgdef: str) 
 
     store = get_typestore(Stores.ROS2_JAZZY)
     store.register(get_types_from_msg(msgdef, msgtype))
+    cls = store.types[msgtype]
+    msg = cls(value=1.0) if msgdef == "float64 value" else cls(step=1, time=store.types["builtin_interfaces/msg/Time"](0, 0),
+                                                               dt=0.01, final=False)  # fmt: skip
     with Writer(dst, version=9) as w:
         conn = w.add_connection(topic, msgtype, typestore=store)
-        w.write(conn, 0, store.serialize_cdr(store.types[msgtype](value=1.0), msgtype))
+        w.write(conn, 0, store.serialize_cdr(msg, msgtype))
     shutil.copy(src / "scenario.yaml", dst)
 
 
@@ -180,6 +183,8 @@ def _rewrite_types(src: Path, dst: Path, topic: str, msgtype: str, msgdef: str) 
          "topic /aircraft/state has type acme_msgs/msg/Gadget; a skijump bag has skijump_interfaces/msg/AircraftState there"),
         ("/lso/status", "skijump_interfaces/msg/LsoStatus", "float64 value",
          "topic /lso/status: the bag's definition of skijump_interfaces/msg/LsoStatus differs from this version's"),
+        ("/lockstep/tick", "skijump_interfaces/msg/Tick", "uint64 step\nbuiltin_interfaces/Time time\nfloat64 dt\nbool final",
+         "skijump_interfaces/msg/Tick has no run_id/auth fields: the bag was recorded by an earlier version"),
     ],
 )  # fmt: skip
 def test_unknown_and_mismatched_types_give_one_line(reference: Path, tmp_path: Path, topic, msgtype, msgdef, message) -> None:

@@ -300,7 +300,11 @@ def _type_problem(topic: str, msgtype: str, msgdef: str) -> str | None:
             theirs = get_types_from_msg(msgdef, msgtype).get(msgtype)
         except Exception:
             theirs = None
-        if theirs != store.fielddefs[msgtype]:
+        ours = store.fielddefs[msgtype]
+        if theirs != ours:
+            if theirs == (ours[0], [f for f in ours[1] if f[0] not in ("run_id", "auth")]):
+                return (f"topic {topic}: {msgtype} has no run_id/auth fields: the bag was recorded by an earlier "
+                        "version, which this one cannot read")  # fmt: skip
             return f"topic {topic}: the bag's definition of {msgtype} differs from this version's (msgs/)"
     return None
 
