@@ -314,9 +314,8 @@ def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Pat
 
 
 def dataclass_replace(obj, **changes):
-    import dataclasses
-
-    return dataclasses.replace(obj, **changes)
+    """A copy of a state record (a named tuple) with some fields changed."""
+    return obj._replace(**changes)
 
 
 # -- consoles quit cleanly, also after the run, and show the run's state --------------------------------------
@@ -357,7 +356,7 @@ def test_holding_a_key_deflects_the_stick_and_releasing_it_returns_to_the_trim(
     tmp_path: Path, domain_id: int, terminal: Terminal
 ) -> None:
     path = scenario_file(tmp_path, "human_pilot", 5.0)
-    terminal.start(console("pilot", domain_id, "--stick-rate", "1.5"), env_for(domain_id))
+    terminal.start(console("pilot", domain_id, "--stick-rate", "1.5"), console_env(domain_id, tmp_path))
     proc, log = start_run(path, tmp_path / "run", domain_id)
     terminal.wait("the run with the pre-pull stick in use", lambda s: "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
     t_end = time.monotonic() + 0.8
