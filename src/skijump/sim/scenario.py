@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import importlib
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -150,10 +150,16 @@ def validate_scenario(doc: Any, source: str = "scenario") -> Config:
     return cfg
 
 
-def load_scenario(path: str | Path) -> Config:
-    """Read and validate a scenario file (with its ``base:`` scenarios, see :func:`resolve_base`)."""
+def load_scenario(path: str | Path, sets: Sequence[tuple[str, Any]] = ()) -> Config:
+    """Read and validate a scenario file (with its ``base:`` scenarios, see :func:`resolve_base`, and
+    the command line's ``--set`` overrides, see :func:`apply_overrides`)."""
+    return validate_scenario(scenario_document(path, sets), str(path))
+
+
+def scenario_document(path: str | Path, sets: Sequence[tuple[str, Any]] = ()) -> Any:
+    """The parsed scenario file with its bases merged in and ``sets`` applied, not yet validated."""
     p = Path(path)
-    return validate_scenario(resolve_base(load_yaml(p, "scenario"), p), str(p))
+    return apply_overrides(resolve_base(load_yaml(p, "scenario"), p), sets)
 
 
 MAX_BASE_DEPTH = 8
@@ -196,3 +202,90 @@ def scenario_text(cfg: Config) -> str:
     import yaml
 
     return yaml.safe_dump(cfg.to_dict(), sort_keys=False)
+
+
+# -- command-line overrides (--set KEY=VALUE) ----------------------------------------------------------
+_KEY_PART = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)((?:\[[0-9]+\])*)$")
+_FLOAT = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+$")  # 1e-3: YAML 1.1 reads it as a string
+OVERRIDE_SOURCE = "command-line override (--set {key}={value!r}; the file's value {old!r}: {source})"
+
+
+def parse_set(text: str, option: str = "--set") -> tuple[str, Any]:
+    """``"KEY=VALUE"`` -> (dotted key, value parsed as a YAML scalar, e.g. ``3``, ``0.5``, ``bow_up``)."""
+    key, sep, raw = text.partition("=")
+    key = key.strip()
+    if not sep or not key:
+        raise ConfigError(option, f"{text!r} is not KEY=VALUE (e.g. aircraft.mass_kg=34000)")
+    return key, parse_value(raw, key)
+
+
+def parse_value(raw: str, key: str) -> Any:
+    """A command-line value as YAML reads it (``1e-3`` as a number, unlike YAML 1.1)."""
+    import yaml
+
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        raise ConfigError(key, f"{raw!r} is not a YAML value") from None
+    return float(value) if isinstance(value, str) and _FLOAT.match(value) else value
+
+
+def key_parts(key: str) -> list[str | int]:
+    """``"nodes[1].kind"`` -> ``["nodes", 1, "kind"]``; ConfigError for a malformed key."""
+    parts: list[str | int] = []
+    for part in key.split("."):
+        m = _KEY_PART.match(part)
+        if m is None:
+            raise ConfigError(key, "is not a dotted key (names of letters, digits and '_', e.g. aircraft.mass_kg, nodes[0].kind)")
+        parts.append(m.group(1))
+        parts += [int(i) for i in re.findall(r"\[([0-9]+)\]", m.group(2))]
+    return parts
+
+
+def _path(parts: Sequence[str | int]) -> str:
+    return "".join(f"[{p}]" if isinstance(p, int) else (f".{p}" if i else p) for i, p in enumerate(parts))
+
+
+def _is_number_with_provenance(value: Any) -> bool:
+    return isinstance(value, Mapping) and "value" in value
+
+
+def _slot(node: Any, parts: Sequence[str | int], key: str) -> Any:
+    """The current value at ``parts[-1]`` of ``node`` (None if absent), after checking that the key
+    fits there (a name in a section, an index in range in a list)."""
+    part, where = parts[-1], _path(parts[:-1]) or key
+    if isinstance(node, list) and isinstance(part, int):
+        if part >= len(node):
+            raise ConfigError(_path(parts), f"index {part} is out of range; the list has {len(node)} item(s)")
+        return node[part]
+    if isinstance(node, dict) and isinstance(part, str) and not _is_number_with_provenance(node):
+        return node.get(part)
+    what = "a list (index it, e.g. nodes[0])" if isinstance(node, list) else "not a section" if isinstance(part, str) else "not a list"
+    raise ConfigError(where, f"is {what}; cannot set {key}")
+
+
+def apply_overrides(doc: Any, sets: Sequence[tuple[str, Any]]) -> Any:
+    """A copy of the parsed scenario document ``doc`` with each (dotted key, value) of ``sets`` set, in
+    order, before validation (which then names an unknown key or a bad value by its dotted path, as for
+    the file). Missing sections along the key are created; a number written with provenance
+    ``{value, unit, source, tag}`` keeps its unit, gets the new value and a source naming the override
+    (its tag, which rated the file's source, is dropped)."""
+    if not sets or not isinstance(doc, Mapping | None):
+        return doc  # validate_scenario refuses a document that is not a mapping
+    import copy
+
+    out = copy.deepcopy(dict(doc or {}))
+    for key, value in sets:
+        parts = key_parts(key)
+        node: Any = out
+        for i in range(1, len(parts)):
+            child = _slot(node, parts[:i], key)
+            if child is None:  # a section the file leaves to its defaults
+                child = node[parts[i - 1]] = {}
+            node = child
+        old = _slot(node, parts, key)
+        if _is_number_with_provenance(old) and not isinstance(value, Mapping):
+            source = OVERRIDE_SOURCE.format(key=key, value=value, old=old["value"], source=old.get("source", "-"))
+            value = {**{k: v for k, v in old.items() if k != "tag"}, "value": value, "source": source}
+        node[parts[-1]] = value
+    return out
