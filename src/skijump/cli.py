@@ -1,13 +1,14 @@
 """``./skijump``: the project's one command-line tool.
 
-    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--in-process]
+    ./skijump run SCENARIO [--out DIR] [--domain-id N] [--only NAMES] [--network] [--in-process] [--set KEY=VALUE]...
+    ./skijump sweep SCENARIO --seeds A-B [--grid KEY=V1,V2,...]... [--set KEY=VALUE]... [--workers N | --scheduler URL] --out DIR
     ./skijump analyze BAG... --out DIR
     ./skijump replay BAG [--rate K | --asap] [--topics T...]
     ./skijump modes [--out DIR]
     ./skijump console pilot|lso [--domain-id N]
     ./skijump bench lockstep | run
     ./skijump bench lockstep [--steps N]
-    ./skijump check SCENARIO
+    ./skijump check SCENARIO [--set KEY=VALUE]...
     ./skijump env-plot SCENARIO [--out DIR]
     ./skijump bag info|recover BAG
     ./skijump clock pause|resume|step N|status [--domain-id N]
@@ -29,14 +30,36 @@ from skijump.tools.cliargs import default_domain, domain_id
 ROOT = Path(__file__).resolve().parents[2]
 
 
+def add_set_argument(p: argparse.ArgumentParser) -> None:
+    """``--set KEY=VALUE`` (repeatable), collected in ``args.sets``."""
+    p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
+                   help="override a scenario value by its dotted key (repeatable), e.g. --set seed=3 "
+                   "--set aircraft.mass_kg=34000 --set lso.policy=bow_down; validated like the file")
+
+
+def parse_sets(texts: list[str]) -> list[tuple[str, object]]:
+    """The (dotted key, value) pairs of ``--set`` options."""
+    from skijump.sim.scenario import parse_set
+
+    return [parse_set(t) for t in texts]
+
+
 def cmd_run(args: argparse.Namespace) -> int:
-    from skijump.sim.scenario import load_scenario
+    from skijump.sim.scenario import load_scenario, scenario_document
     from skijump.tools.launcher import Launcher
 
-    scenario = load_scenario(args.scenario)
+    sets = parse_sets(args.sets)
+    scenario = load_scenario(args.scenario, sets)
     out = (args.out or ROOT / "runs" / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}").resolve()
     if (out / "bag").exists():
         raise ConfigError("--out", f"{out} already holds a run (bag/); choose another directory")
+    scenario_file = args.scenario.resolve()
+    if sets and not args.in_process:  # the nodes read the effective scenario (overrides marked in it)
+        import yaml
+
+        out.mkdir(parents=True, exist_ok=True)
+        scenario_file = out / "scenario.yaml"
+        scenario_file.write_text(yaml.safe_dump(scenario_document(args.scenario, sets), sort_keys=False), encoding="utf-8")
     has_recorder = any(n.kind == "recorder" for n in scenario.nodes)
     if args.in_process:
         from skijump.tools.inprocess import run_in_process
@@ -49,7 +72,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         domain = args.domain_id if args.domain_id is not None else default_domain()
         only = [n for n in args.only.split(",") if n] if args.only else None
         peers = [p for p in (args.peers or "").split(";") if p]
-        launcher = Launcher(args.scenario.resolve(), scenario, out, domain, only, args.network, peers=peers)
+        launcher = Launcher(scenario_file, scenario, out, domain, only, args.network, peers=peers)
         launcher.run()
         has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
     if has_recorder or args.in_process:
@@ -101,7 +124,7 @@ def cmd_env_plot(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     from skijump.sim.scenario import load_scenario
 
-    cfg = load_scenario(args.scenario)
+    cfg = load_scenario(args.scenario, parse_sets(args.sets))
     sim = cfg.sim
     print(f"{args.scenario}: valid scenario {cfg.name!r} ({len(cfg.nodes)} nodes, dt {sim.dt_s:g} s, end {sim.end_time_s:g} s)")
     return 0
@@ -143,9 +166,14 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--network", action="store_true", help="discover peers on the network, not only on this host")
     run.add_argument("--peers", metavar="HOSTS", help="static DDS peers, ';'-separated (ROS_STATIC_PEERS)")
     run.add_argument("--in-process", action="store_true", help="run every model in this one process (no ROS graph); same bag")
+    add_set_argument(run)
     run.set_defaults(func=cmd_run)
 
-    from skijump.tools import analysis, modes, replay
+    from skijump.tools import analysis, modes, replay, sweep
+
+    sw = sub.add_parser("sweep", help="launch-window Monte Carlo: seeds x grid values, in-process runs on local cores or Dask")
+    sweep.add_sweep_arguments(sw)
+    sw.set_defaults(func=sweep.cmd_sweep)
 
     an = sub.add_parser("analyze", help="the paper's figures and a summary table from one or more bags")
     analysis.add_analyze_arguments(an)
@@ -178,6 +206,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     check = sub.add_parser("check", help="validate a scenario file and exit")
     check.add_argument("scenario", type=Path)
+    add_set_argument(check)
     check.set_defaults(func=cmd_check)
 
     clock = sub.add_parser("clock", help="control a running lockstep clock: pause, resume, step N, status")
