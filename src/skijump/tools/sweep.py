@@ -410,7 +410,7 @@ def run_sweep(plan: Plan, out: Path, workers: int | None = None, scheduler: str 
         skipped, errors, t0 = len(plan) - len(todo), 0, time.perf_counter()
         say = progress or (lambda _: None)
         if todo:
-            pool = DaskWorkers(scheduler) if scheduler else LocalWorkers(max(1, workers or os.cpu_count() or 1))
+            pool = DaskWorkers(scheduler) if scheduler else LocalWorkers(min(len(todo), workers or os.cpu_count() or 1))
             say(f"[sweep] {len(todo)} run(s) on {pool.where}; {skipped} of {len(plan)} already in {out}")
             try:
                 jobs = ((r, (plan.cells[r.cell].text, r.seed, str(out / "bags" / r.run_id) if bags else None)) for r in todo)
