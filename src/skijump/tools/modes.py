@@ -3,8 +3,8 @@
 B- / B+: bow up at the ramp exit (LSO policy ``bow_up``), stick pulled at / 1 s after the exit;
 C- / C+: bow down (``bow_down``), likewise. The preset is :mod:`skijump.tools.sweep` over
 ``paper_sea_state_4.yaml`` at its seed with the grid ``lso.policy=bow_up,bow_down`` x
-``pilot.pull_delay_s=0,1`` and bags, into ``DIR/sweep/`` (runs.csv, summary.md, figures, bags; each
-cell is the scenario of ``scenarios/paper_b_minus.yaml`` ... ``paper_c_plus.yaml`` but for its name);
+``pilot.pull_delay_s=0,1`` and bags, into ``DIR/sweep/`` (runs.csv, events.csv, bags/; each cell is
+the scenario of ``scenarios/paper_b_minus.yaml`` ... ``paper_c_plus.yaml`` but for its name);
 then :func:`skijump.tools.analysis.analyze` writes the per-run Figs. 5-13, the comparison Figs. 14-18
 (``DIR/figures/compare``) and ``DIR/summary.csv`` / ``summary.md`` with the runs labelled B-, B+, C-, C+.
 """

@@ -24,7 +24,7 @@ Outputs in DIR:
 
 Resuming: the same command again (or one with more seeds) skips the runs whose ``run_id`` is in
 ``runs.csv`` already, so a killed sweep loses only its runs in flight. A run that raises is a row
-with its error (not run again on resuming: the same scenario raises again); a worker that dies
+with its error (not run again on resuming: the same scenario raises again); a worker that dies or fails
 stops the sweep (resume it with the same command).
 """
 
@@ -41,7 +41,7 @@ import shutil
 import sys
 import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, BrokenExecutor, Executor, Future, wait
+from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
 from dataclasses import dataclass
 from functools import lru_cache
 from itertools import product
@@ -312,14 +312,9 @@ def row_values(plan: Plan, run: Run, outcome: dict[str, Any], header: list[str])
 
 
 # -- executing ---------------------------------------------------------------------------------------------
-def _infrastructure(exc: BaseException) -> bool:
-    """A failure of the executor, not of the run: a worker process died or was lost."""
-    return isinstance(exc, BrokenExecutor) or type(exc).__name__ in ("KilledWorker", "CommClosedError")
-
-
 def results(executor: Executor, slots: int, jobs: Iterable[tuple[Any, tuple]]) -> Iterator[tuple[Any, dict]]:
     """(tag, outcome) of ``execute(*args)`` for each (tag, args) of ``jobs``, in completion order, with
-    at most 2 x ``slots`` jobs submitted at a time. SkijumpError if a worker dies."""
+    at most 2 x ``slots`` jobs submitted at a time. SkijumpError if a worker dies or cannot run a job."""
     todo = iter(jobs)
     pending: dict[Future, Any] = {}
     try:
@@ -331,11 +326,11 @@ def results(executor: Executor, slots: int, jobs: Iterable[tuple[Any, tuple]]) -
             finished, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in finished:
                 tag = pending.pop(fut)
-                exc = fut.exception()
-                if exc is not None and _infrastructure(exc):
-                    raise SkijumpError(f"a worker died ({type(exc).__name__}: {exc}); the runs done are kept, "
-                                       "the same command resumes the sweep")  # fmt: skip
-                yield tag, ({"error": f"{type(exc).__name__}: {exc}"} if exc is not None else fut.result())
+                exc = fut.exception()  # execute() returns a run's own error: this is the executor's
+                if exc is not None:
+                    why = f"{type(exc).__name__}: {exc}".splitlines()[0]
+                    raise SkijumpError(f"a worker failed ({why}); the runs done are kept, the same command resumes")
+                yield tag, fut.result()
     finally:
         for fut in pending:
             fut.cancel()
@@ -368,21 +363,22 @@ class DaskWorkers:
             self.client.wait_for_workers(1, timeout=wait_s)
         except (OSError, TimeoutError) as exc:
             raise ConfigError("--scheduler", f"no Dask scheduler with workers at {address} ({exc})") from None
-        try:
-            prints = self.client.run(source_fingerprint)
-        except Exception as exc:  # a worker that cannot import skijump
+        try:  # the scheduler unpickles the tasks, the workers run them: both import skijump
+            prints = {"scheduler": self.client.run_on_scheduler(source_fingerprint), **self.client.run(source_fingerprint)}
+        except Exception as exc:  # one that cannot import skijump
             self.client.close()
-            raise ConfigError("--scheduler", f"a Dask worker at {address} cannot run skijump ({type(exc).__name__}: "
-                              f"{exc}); start workers from a checkout set up as in README (Launch-window sweeps)") from None  # fmt: skip
+            why = f"{type(exc).__name__}: {exc}".splitlines()[0]
+            raise ConfigError("--scheduler", f"the Dask scheduler or a worker at {address} cannot run skijump ({why}); "
+                              "start them from a checkout set up as in README (Launch-window sweeps)") from None  # fmt: skip
         mine = source_fingerprint()
         other = sorted(w for w, p in prints.items() if p != mine)
         if other:
             self.client.close()
-            raise ConfigError("--scheduler", f"Dask worker(s) {', '.join(other)} run other skijump sources than "
-                              "this checkout; update their checkouts to the same commit")  # fmt: skip
+            raise ConfigError("--scheduler", f"Dask {', '.join(other)} run(s) other skijump sources than this "
+                              "checkout; update their checkouts to the same commit")  # fmt: skip
         self.slots = sum(self.client.nthreads().values())
         self.executor = self.client.get_executor(pure=False)
-        self.where = f"Dask cluster {address} ({len(prints)} worker(s), {self.slots} thread(s))"
+        self.where = f"Dask cluster {address} ({len(prints) - 1} worker(s), {self.slots} thread(s))"
 
     def close(self) -> None:
         self.client.close()
