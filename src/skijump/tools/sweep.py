@@ -38,7 +38,6 @@ import math
 import os
 import re
 import shutil
-import sys
 import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
@@ -250,7 +249,7 @@ class RunsFile:
             raise ConfigError("--out", f"another sweep is writing {out}") from None
         self.rows = self._read(out / "runs.csv", header, "run_id")
         done = {r["run_id"] for r in self.rows}
-        self._events = self._read(out / "events.csv", list(EVENT_COLUMNS), None, keep=lambda r: r["run_id"] in done)
+        self._read(out / "events.csv", list(EVENT_COLUMNS), None, keep=lambda r: r["run_id"] in done)  # compacted
         self._runs_f = (out / "runs.csv").open("a", newline="", encoding="utf-8")
         self._events_f = (out / "events.csv").open("a", newline="", encoding="utf-8")
 
@@ -458,8 +457,16 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     criteria = criteria_from_args(args)
     plan = make_plan(args.scenario, parse_seeds(args.seeds), [parse_grid(g) for g in args.grid], parse_sets(args.sets))
     res = run_sweep(plan, args.out.resolve(), args.workers, args.scheduler, args.bags)
-    paths = write_report(res, args.out.resolve(), criteria, " ".join(["./skijump", "sweep", *sys.argv[2:]]))
+    write_report(res, args.out.resolve(), criteria, _command(args))
     print(f"[sweep] {res.ran} run(s) done, {res.skipped} skipped (already in {args.out}), {res.errors} error(s)")
-    print(f"[sweep] {', '.join(str(p) for p in paths)}")
+    print(f"[sweep] runs.csv, events.csv, summary.md and figures/ in {args.out}")
     print(f"sweep_runs_per_s={res.runs_per_s:.3f}")
     return 0
+
+
+def _command(args: argparse.Namespace) -> str:
+    """The sweep's command line (for summary.md)."""
+    parts = ["./skijump sweep", str(args.scenario), "--seeds", args.seeds]
+    parts += [f"--grid {g}" for g in args.grid] + [f"--set {s}" for s in args.sets]
+    parts += [f"--scheduler {args.scheduler}"] if args.scheduler else [f"--workers {args.workers}"] if args.workers else []
+    return " ".join([*parts, "--bags"] if args.bags else parts) + f" --out {args.out}"
