@@ -30,7 +30,7 @@ from skijump.tools import modes
 from skijump.tools.analysis import ALL_COLUMNS
 from skijump.tools.bag import open_bag
 from skijump.tools.sweep import RunsFile, make_plan, parse_grid, parse_seeds, release_deck, run_sweep, run_text
-from skijump.tools.sweep_report import Criteria, judge, stall_margin_aoa_deg, wilson
+from skijump.tools.sweep_report import Criteria, judge, stall_margin_aoa_deg, wilson, write_report
 
 ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "scenarios" / "paper_sea_state_4.yaml"
@@ -83,6 +83,24 @@ def test_a_sweep_row_equals_the_single_run_of_its_settings(local, tmp_path):
         # the bag stores the effective scenario, whose hash is the row's run id
         text = open_bag(run_dir / "bag").scenario_yaml
         assert hashlib.sha256(text.encode()).hexdigest()[:16] == rid
+
+
+def test_the_report_states_each_cell_from_its_rows(local):
+    res, out = local
+    paths = write_report(res, out, Criteria(max_sink_m=-2.0), "the command")
+    md = (out / "summary.md").read_text().splitlines()
+    rows = list(rows_by_id(out / "runs.csv").values())
+    for mass in ("30000.0", "33000.0"):
+        cell = [r for r in rows if r["aircraft.mass_kg"] == mass]
+        stats, probs = [line.split(" | ") for line in md if line.startswith(f"| aircraft.mass_kg={mass} | 2 |")]
+        speeds = [float(r["exit_speed_deck_mps"]) for r in cell]
+        assert stats[4].startswith(f"{np.mean(speeds):.2f} [")  # exit speed: mean [p5, p95]
+        sink = sum(float(r["sink_below_lip_m"]) > -2.0 for r in cell)  # the criterion given
+        assert probs[2].startswith(f"{sink / 2:.2f} [")
+    assert "sink_below_lip_m > -2 m" in "\n".join(md)
+    assert {p.name for p in paths[1:]} == {"lowest_height_vs_exit_deck.png", "aircraft.mass_kg_30000.0.png",
+                                           "aircraft.mass_kg_33000.0.png", "launch_window.png"}  # fmt: skip
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in paths[1:])
 
 
 def test_a_dask_cluster_gives_the_rows_of_local_workers(local, tmp_path):

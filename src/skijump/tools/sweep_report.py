@@ -244,7 +244,7 @@ def plot_figures(cells: list[CellStats], out: Path) -> list[Path]:
             k = np.histogram([ph for ph, (_, j) in zip(phase, c.judged, strict=True) if j[flag]], edges)[0]
             p = np.where(n > 0, k / np.maximum(n, 1), np.nan)
             lo, hi = np.array([wilson(int(a), int(b)) for a, b in zip(k, n, strict=True)]).T
-            ax.errorbar((edges[:-1] + edges[1:]) / 2 + dodge, p, yerr=[p - lo, hi - p], marker="o", capsize=3,
+            ax.errorbar((edges[:-1] + edges[1:]) / 2 + dodge, p, yerr=np.clip([p - lo, hi - p], 0.0, None), marker="o", capsize=3,
                         label=c.label)  # fmt: skip
             ax.set_title(f"P({flag})" + (" (any criterion)" if flag == "unsafe" else ""), fontsize=10)
     for ax in axes.flat:
