@@ -183,6 +183,7 @@ def test_the_run_text_is_the_effective_scenario_text():
     ("argv", "message"),
     [
         (["--seeds", "5-2"], "--seeds: '5-2' is not a seed range A-B"),
+        (["--seeds", "1-5000000000"], "--seeds: 5000000000 is out of range; allowed integer in [0, "),
         (["--seeds", "1-2", "--grid", "aircraft.mass_kg=30000,1e9"], "aircraft.mass_kg: 1000000000.0 is out of range"),
         (["--seeds", "1-2", "--grid", "lso.polcy=bow_up"], "lso.polcy: unknown key"),
         (["--seeds", "1-2", "--grid", "seed=1,2"], "seed: give the seeds with --seeds"),

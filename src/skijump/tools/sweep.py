@@ -56,7 +56,6 @@ the run's own pitch and pitch-rate histories. For a narrow-band motion pitch = A
 bow highest, 90 deg bow falling through its mean, 180 deg lowest, 270 deg rising."""
 TAIL_COLUMNS = (*RELEASE_COLUMNS, "error", "run_id")
 EVENT_COLUMNS = ("run_id", "t_s", "kind", "value", "detail")
-SEED_MAX = 2**32 - 1
 
 
 @dataclass(frozen=True)
@@ -80,11 +79,15 @@ class Run:
 
 # -- the plan ------------------------------------------------------------------------------------------
 def parse_seeds(text: str) -> list[int]:
-    """``"A-B"`` (or ``"A"``) -> [A, ..., B]; seeds in [0, 2^32 - 1]."""
+    """``"A-B"`` (or ``"A"``) -> [A, ..., B], each a valid scenario ``seed``."""
+    from skijump.sim.scenario import scenario_spec
+
     m = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", text)
-    lo, hi = (int(m.group(1)), int(m.group(2) or m.group(1))) if m else (-1, -1)
-    if not (m and 0 <= lo <= hi <= SEED_MAX):
-        raise ConfigError("--seeds", f"{text!r} is not a seed range A-B with 0 <= A <= B <= {SEED_MAX}")
+    lo, hi = (int(m.group(1)), int(m.group(2) or m.group(1))) if m else (1, 0)
+    if lo > hi:
+        raise ConfigError("--seeds", f"{text!r} is not a seed range A-B with A <= B (e.g. 1-100)")
+    for seed in (lo, hi):
+        scenario_spec().fields["seed"].validate(seed, "--seeds")
     return list(range(lo, hi + 1))
 
 
