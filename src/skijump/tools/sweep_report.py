@@ -34,9 +34,10 @@ RATIONALE = {
             "sinking below the deck; the ramp should give a path whose lowest point stays above the lip's "
             "height at the exit (0 m). Catapult launches accept up to 10 ft (3 m) of sink off the bow "
             "(US Navy minimum-end-speed criterion, REC): --max-sink 3 judges by that one instead.",
-    "sea": "The wheels hang ~2.5 m below the c.m. (EST, Su-33 class on extended struts) and Sea State 4 "
-           "crests reach ~1.25 m (half the largest significant wave height, 2.5 m, of the WMO scale): a c.m. "
-           "lower than 5 m above the mean sea leaves the wheels ~1 m above the crests.",
+    "sea": "Sea State 4 (the paper's; data/sea_states.yaml: Hs at most 2.5 m, Bales 1983): the highest of "
+           "~1000 waves is ~1.86 Hs (Rayleigh), its crest ~0.93 Hs = 2.3 m above the mean sea; the wheels hang "
+           "~2.5 m below the c.m. (EST, Su-33 class on extended struts): a c.m. lower than 5 m puts the wheels "
+           "at those crests. Raise it for higher sea states.",
     "stall": f"AoA at which the aircraft's lift table (aircraft.aero.cl, clean wing, out of ground effect) "
              f"reaches {STALL_CL_FRACTION:g} CL_max, i.e. a {1 - STALL_CL_FRACTION:.0%} lift margin to the "
              "stall (EST); computed per cell from its aircraft.",
