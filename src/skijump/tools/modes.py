@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import time
 from pathlib import Path
+from typing import Any
 
 from skijump.errors import ConfigError
 
@@ -34,7 +35,8 @@ def modes_plan(end_time_s: float | None = None):
     from skijump.sim.scenario import load_scenario
     from skijump.tools.sweep import make_plan
 
-    grid = [("lso.policy", list(POLICIES.values())), ("pilot.pull_delay_s", list(PULL_DELAY_S.values()))]
+    grid: list[tuple[str, list[Any]]] = [("lso.policy", list(POLICIES.values())),
+                                         ("pilot.pull_delay_s", list(PULL_DELAY_S.values()))]
     sets = [] if end_time_s is None else [("sim.end_time_s", float(end_time_s))]
     return make_plan(SCENARIO, [load_scenario(SCENARIO).seed], grid, sets)
 
