@@ -79,9 +79,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         launcher.run()
         has_recorder = has_recorder and (only is None or any(n.kind == "recorder" and n.name in only for n in scenario.nodes))
     if has_recorder or args.in_process:
-        from skijump.tools.analysis import analyze, summary_preview
+        from skijump.tools.analysis import analyze, analyze_runs, summary_preview
 
-        rows = analyze([out / "bag"], out)
+        if args.in_process:  # the run's own histories: what the bag holds, without reading it back
+            rows = analyze_runs([(scenario, result.histories, result.events, True)], out)
+        else:
+            rows = analyze([out / "bag"], out)
         print(f"[launch] figures in {out / 'figures'}, summary in {out / 'summary.md'}", flush=True)
         for row in rows:
             print("[launch] " + summary_preview(row), flush=True)

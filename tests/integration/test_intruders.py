@@ -197,7 +197,9 @@ class Lines:
 
 
 def test_a_second_launcher_on_the_domain_is_refused_and_the_first_run_is_untouched(tmp_path: Path, domain_id: int) -> None:
-    doc = paper_doc(8.0, mode="paced", rate=1.0, progress_period_s=0.1)  # 8 s of wall time: the second comes well within
+    # 20 s of wall time: the second launcher (whose node processes take up to ~6 s to start on a loaded
+    # machine, loading their compiled kernels) comes well within
+    doc = paper_doc(8.0, mode="paced", rate=0.4, progress_period_s=0.1)
     scenario = write_scenario(tmp_path / "s.yaml", doc)
     first = Run(scenario, tmp_path / "a", domain_id)
     try:

@@ -296,24 +296,45 @@ def analyze(
     docstring). ``legends``: what each run stands for, in the comparison legends and summary.md
     (default: the labels); ``fmt``, ``dpi``: the figures' file format and resolution. Returns the
     summary rows."""
-    from skijump.tools import figures as figs
-
     if not bags:
         raise ConfigError("bags", "give at least one bag")
     for name, given in (("--labels", labels), ("--legends", legends)):
         if given is not None and len(given) != len(bags):
             raise ConfigError(name, f"{len(given)} given for {len(bags)} bag(s); give one per bag")
+    _output(fmt, dpi)  # bad options are refused before any bag is read
+    runs = [(s, H, ev, bag.complete) for s, H, ev, bag in (load_run(Path(b)) for b in bags)]
+    return analyze_runs(runs, out, labels, figures, legends, fmt, dpi)
+
+
+def _output(fmt: str, dpi: int | None) -> Any:
+    from skijump.tools import figures as figs
+
     if fmt not in figs.FORMATS:
         raise ConfigError("--format", f"{fmt!r} is not allowed; expected one of {', '.join(figs.FORMATS)}")
     dpi = figs.DEFAULT_DPI if dpi is None else dpi
     if not 20 <= dpi <= 1200:
         raise ConfigError("--dpi", f"{dpi} is out of range; allowed [20, 1200] dots per inch")
-    output = figs.Output(fmt, dpi)
-    runs = [load_run(Path(b)) for b in bags]
+    return figs.Output(fmt, dpi)
+
+
+def analyze_runs(
+    runs: list[tuple[Any, dict[str, np.ndarray], list[Event], bool]],
+    out: Path,
+    labels: list[str] | None = None,
+    figures: bool = True,
+    legends: list[str] | None = None,
+    fmt: str = "png",
+    dpi: int | None = None,
+) -> list[dict]:
+    """:func:`analyze` of runs given as (scenario, histories, events, complete): those of bags, or of
+    an in-process run (its histories are the bag's, bit for bit, up to the bag's nanosecond stamps)."""
+    from skijump.tools import figures as figs
+
+    output = _output(fmt, dpi)
     names = labels if labels is not None else [str(s.name) for s, *_ in runs]
     names = _unique_labels(list(names))
     legends = list(legends) if legends is not None else names
-    rows = [summarize(H, ev, s, name, bag.complete) for name, (s, H, ev, bag) in zip(names, runs, strict=True)]
+    rows = [summarize(H, ev, s, name, complete) for name, (s, H, ev, complete) in zip(names, runs, strict=True)]
     out.mkdir(parents=True, exist_ok=True)
     if figures:
         for name, (s, H, ev, _) in zip(names, runs, strict=True):
