@@ -10,6 +10,7 @@ reports a failure or falls silent for longer than the scenario's clock timeout.
 
 from __future__ import annotations
 
+import resource
 import secrets
 import time
 from collections.abc import Callable
@@ -198,7 +199,8 @@ class LockstepNode(Node):
             reason = f"failed: {self.failure}"
         self.on_close(reason)
         steps = self.gate.last_step + 1
-        self.get_logger().info(f"compute {self.compute_s:.3f} s in {steps} steps ({reason})")
+        rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: kB
+        self.get_logger().info(f"compute {self.compute_s:.3f} s in {steps} steps, peak RSS {rss_mb:.0f} MB ({reason})")
 
     def tick_problem(self, msg: Tick) -> str | None:
         """Why a tick cannot be this run's next tick (None if it can be)."""

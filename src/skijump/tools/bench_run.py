@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import resource
 import tempfile
 import time
 from pathlib import Path
@@ -31,7 +32,8 @@ def main(args: argparse.Namespace, domain: int) -> int:
         result = run_in_process(scenario, Path(tmp) / "inproc")
         inproc_wall = time.perf_counter() - t0
         sim_s = float(result.t[-1])
-        print(f"in_process_wall_s={inproc_wall:.2f}  in_process_rtf={sim_s / inproc_wall:.2f}")
+        print(f"in_process_wall_s={inproc_wall:.2f}  in_process_rtf={sim_s / inproc_wall:.2f}  "
+              f"in_process_peak_rss_mb={resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0:.0f}")
 
         tee = Capture()
         Launcher(path, scenario, Path(tmp) / "dist", domain, stream=tee).run()  # type: ignore[arg-type]
@@ -41,11 +43,12 @@ def main(args: argparse.Namespace, domain: int) -> int:
             raise RuntimeError("the clock did not report the run:\n" + text[-2000:])
         dist_wall = float(m.group(3))
         compute = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute ([0-9.]+) s", text)}
+        rss = {n: float(m) for n, m in re.findall(r"\[(\w+)\] \[INFO\] compute .*peak RSS ([0-9.]+) MB", text)}
         bag = open_bag(Path(tmp) / "dist" / "bag")
         n_msgs = sum(bag.counts.values())
     print(f"distributed_wall_s={dist_wall:.2f} (tick 0 to the last acknowledgement)")
     for name, c in sorted(compute.items()):
-        print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time)")
+        print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time), peak RSS {rss.get(name, 0.0):.0f} MB")
     physics = sum(c for n, c in compute.items() if n != "recorder")
     # the carrier works a step ahead (off the critical path); airwake, pilot and LSO run side by side
     critical = compute.get("aircraft", 0.0) + max(compute.get("airwake", 0.0), compute.get("pilot", 0.0), compute.get("lso", 0.0))
