@@ -87,9 +87,9 @@ def reference_of(doc: dict, path: Path) -> list:
 
 
 def test_forged_messages_without_the_key_change_nothing_and_are_counted(tmp_path: Path, domain_id: int) -> None:
-    # paced at real time: the run lasts 4 s of wall time, long enough for the forger's publishers to be
-    # discovered and its messages to arrive, however fast the models compute
-    doc = paper_doc(4.0, mode="paced", rate=1.0)
+    # paced at real time: the run lasts 8 s of wall time, long enough for the forger's publishers to be
+    # discovered and its 60 forgeries (one every 5 ticks) to be sent, however fast the models compute
+    doc = paper_doc(8.0, mode="paced", rate=1.0)
     scenario = write_scenario(tmp_path / "s.yaml", doc)
     forger = intruder(FORGER, domain_id)
     try:

@@ -41,7 +41,10 @@ from skijump.sim.scenario import NODE_KINDS
 
 CLOCK_NAME = "clock"
 CLOCK_MODULE = "skijump.nodes.clock"
-GRACE_S = 5.0  # wall time a node gets to finish after the run (or after SIGINT) before SIGTERM
+GRACE_S = 5.0  # wall time a node gets to finish after SIGINT before SIGTERM
+# wall time a node gets to exit once the run is complete (closing its bag, shutting rclpy down): on a
+# loaded 2-core machine six nodes exiting at once took more than 5 s
+END_GRACE_S = 15.0
 ROOT = Path(__file__).resolve().parents[3]
 NETWORK_PROFILE = ROOT / "setup" / "fastdds_network.xml"
 PR_SET_PDEATHSIG = 1  # linux/prctl.h
@@ -312,10 +315,10 @@ class Launcher:
                     p.reader.join(timeout=1.0)
                 self.say("all nodes finished")
                 return 0
-            if t_done is not None and time.monotonic() - t_done > GRACE_S:
+            if t_done is not None and time.monotonic() - t_done > END_GRACE_S:
                 late = [p.name for p in self.procs if p.returncode is None]
                 self._stop_all(signal.SIGINT)
-                raise LaunchError(f"node(s) {', '.join(late)} did not exit within {GRACE_S:g} s of the end of the run")
+                raise LaunchError(f"node(s) {', '.join(late)} did not exit within {END_GRACE_S:g} s of the end of the run")
             time.sleep(0.02)
 
 
