@@ -28,7 +28,7 @@ from scipy.optimize import root
 from skijump.compiled import kernel
 from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, stage_at
-from skijump.models.aircraft.dynamics import rhs
+from skijump.models.aircraft.dynamics import rhs, work_size
 from skijump.models.frames import euler_to_matrix, matrix_to_quat, rot_y
 from skijump.models.gear import L_EX, L_EZ, L_GX, L_GZ, L_MAIN
 from skijump.models.states import CarrierState
@@ -64,7 +64,7 @@ def holdback_residual(K, u, x_start, R_IS, stage, wind, u_ctl, i_leg, i_nose, i_
     with_holdback = out.shape[0] == 5
     anchors = np.full(n, x_start - (u[4] if with_holdback else 0.0))
     dy = np.empty(y.shape[0])
-    rhs(K, y, stage, wind, u_ctl, anchors, dy, np.empty(2 * n), np.empty(0))
+    rhs(K, y, stage, wind, u_ctl, anchors, dy, np.empty(work_size(n)), np.empty(0))
     k = 0
     if with_holdback:
         out[0] = dy[3]
@@ -140,13 +140,15 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     # Powell's method does not converge from the previous solution
     with_hb = False
     done, pending = 0.0, [throttle * k / N_CONTINUATION for k in range(N_CONTINUATION + 1)]
+    halvings = 0
     while pending:
         thr = pending[0]
         u_try, hb, ok, worst, message = solve(u, thr)
         if ok:
             u, with_hb, done = u_try, hb, thr
             pending.pop(0)
-        elif len(pending) < N_CONTINUATION + 1 + MAX_HALVINGS and thr > done:
+        elif halvings < MAX_HALVINGS and thr > done:
+            halvings += 1
             pending.insert(0, 0.5 * (done + thr))
         else:
             raise TrimError(f"holdback trim did not converge at throttle {thr:g} (residual {worst:.3g}): {message}")

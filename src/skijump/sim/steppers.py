@@ -78,12 +78,6 @@ def build_carrier_motion(scenario) -> CarrierMotion:
     return World(scenario).motion
 
 
-def build_airwake(scenario, deck: Deck, motion: CarrierMotion) -> Airwake:
-    w = World(scenario)
-    w.deck, w.motion = deck, motion
-    return w.airwake
-
-
 class CarrierStepper:
     """Carrier motion: ``step(t) -> CarrierState`` (a pure function of t)."""
 

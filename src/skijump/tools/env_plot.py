@@ -28,10 +28,10 @@ from skijump.models.deck import Deck
 
 def build_environment(scenario) -> tuple[Deck, CarrierMotion, Airwake]:
     """The scenario's deck, carrier motion and airwake, wired as a run wires them (the steppers' builders)."""
-    from skijump.sim.steppers import build_airwake, build_carrier_motion, build_deck
+    from skijump.sim.steppers import World
 
-    deck, carrier = build_deck(scenario), build_carrier_motion(scenario)
-    return deck, carrier, build_airwake(scenario, deck, carrier)
+    world = World(scenario)
+    return world.deck, world.motion, world.airwake
 
 
 def deck_heights(scenario, xs) -> np.ndarray:

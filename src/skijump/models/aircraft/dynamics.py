@@ -95,6 +95,15 @@ def diagnostics_size(n_legs: int) -> int:
     return DG_LEGS + LD_WIDTH * n_legs
 
 
+WORK_PER_LEG = 2  # rhs's scratch per leg: the contact force along the strut axis, the strut force
+
+
+@kernel
+def work_size(n_legs):
+    """Size of the scratch array :func:`rhs` needs."""
+    return WORK_PER_LEG * n_legs
+
+
 class AircraftKernel(NamedTuple):
     """Everything :func:`rhs` reads: airframe scalars (P_*), aero and engine tables, the legs' rows
     (``gear.leg_row``), the deck (``Deck.array``)."""
@@ -109,7 +118,8 @@ class AircraftKernel(NamedTuple):
 @kernel
 def rhs(K, y, st, wind, u_ctl, anchors, dy, work, diag):
     """dy/dt (into ``dy``) for state ``y`` at carrier stage ``st``, wind (3, I, m/s), controls
-    ``u_ctl`` (U_*), holdback anchors (x_S per leg, used on main legs). ``work``: scratch of 2 n floats.
+    ``u_ctl`` (U_*), holdback anchors (x_S per leg, used on main legs). ``work``: scratch of
+    ``work_size(n)`` floats.
     With ``diag`` of ``diagnostics_size(n)`` floats, the diagnostics are written into it."""
     P = K.airframe
     legs = K.legs
@@ -223,8 +233,8 @@ def rhs(K, y, st, wind, u_ctl, anchors, dy, work, diag):
         sx, sy, sz = cbx - e_fc * ex, cby - e_fc * ey, cbz - e_fc * ez
         side = math.sqrt(sx * sx + sy * sy + sz * sz)
         Fs = strut_force(L, s, sd, side)
-        work[2 * i] = e_fc
-        work[2 * i + 1] = Fs
+        work[WORK_PER_LEG * i] = e_fc
+        work[WORK_PER_LEG * i + 1] = Fs
         if out:
             o = DG_LEGS + LD_WIDTH * i
             diag[o + LD_STROKE], diag[o + LD_RATE] = s, sd
@@ -267,7 +277,7 @@ def rhs(K, y, st, wind, u_ctl, anchors, dy, work, diag):
         s = y[13 + i]
         ex, ey, ez, mG = L[L_EX], L[L_EY], L[L_EZ], L[L_MASS]
         gbx, gby, gbz = L[L_GX] - s * ex, L[L_GY] - s * ey, L[L_GZ] - s * ez
-        e_fc, Fs = work[2 * i], work[2 * i + 1]
+        e_fc, Fs = work[WORK_PER_LEG * i], work[WORK_PER_LEG * i + 1]
         # alpha x g, omega x (omega x g)
         agx = dq * gbz - dr * gby
         agy = dr * gbx - dp * gbz

@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from skijump.compiled import kernel
-from skijump.models.aircraft.dynamics import rhs
+from skijump.models.aircraft.dynamics import rhs, work_size
 from skijump.models.carrier_extrapolation import C_POS, C_R, carrier_stages
 from skijump.models.deck import D_ENTRY_X, D_LIP_X
 from skijump.models.frames import quat_rows
@@ -105,7 +105,7 @@ def advance(K, y, t, dt, n, carrier, wind, u_ctl, anchors, phase, diag, crossing
     stages = carrier_stages(carrier, dt, 2 * n)
     m = y.shape[0]
     k1, k2, k3, k4, tmp = np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m)
-    work = np.empty(2 * K.legs.shape[0])
+    work = np.empty(work_size(K.legs.shape[0]))
     nodiag = np.empty(0)
     crossings[:, :] = math.nan
     D = K.deck

@@ -191,18 +191,19 @@ class Aircraft:
                  anchors: np.ndarray | None = None) -> tuple[np.ndarray, Diagnostics]:
         """dy/dt and the diagnostics for state ``y`` (``dynamics`` layout) at carrier stage ``stage``."""
         diag = np.empty(dyn.diagnostics_size(self.n_legs))
-        dy = self._rhs(y, stage, wind_I, controls, anchors, diag)
+        dy = self.rhs_into(y, stage, wind_I, controls, anchors, diag)
         return dy, Diagnostics.of(diag, self.n_legs)
 
     def derivatives(self, y, stage: np.ndarray, wind_I, controls: Controls,
                     anchors: np.ndarray | None = None) -> np.ndarray:
         """dy/dt for state ``y`` at carrier stage ``stage`` (see :meth:`evaluate`)."""
-        return self._rhs(y, stage, wind_I, controls, anchors, np.empty(0))
+        return self.rhs_into(y, stage, wind_I, controls, anchors, np.empty(0))
 
-    def _rhs(self, y, stage, wind_I, controls: Controls, anchors, diag) -> np.ndarray:
+    def rhs_into(self, y, stage, wind_I, controls: Controls, anchors, diag) -> np.ndarray:
+        """dy/dt (returned) with the diagnostics written into ``diag`` (an empty array: none)."""
         y = np.asarray(y, dtype=float)
         dy = np.empty_like(y)
         a = self.anchors(0.0) if anchors is None else np.asarray(anchors, dtype=float)
         dyn.rhs(self.kernel, y, stage, np.asarray(wind_I, dtype=float), controls.array(), a, dy,
-                np.empty(2 * self.n_legs), diag)
+                np.empty(dyn.work_size(self.n_legs)), diag)
         return dy

@@ -25,7 +25,7 @@ from skijump.models.aircraft import integration as integ
 from skijump.models.aircraft.dynamics import U_DA, U_DS, U_HOLDBACK, U_THROTTLE
 from skijump.models.aircraft.model import Aircraft, Controls, stage_at
 from skijump.models.aircraft.records import aircraft_state, gear_state
-from skijump.models.carrier_extrapolation import C_POS, C_R, STAGE_WIDTH, carrier_row
+from skijump.models.carrier_extrapolation import STAGE_WIDTH, carrier_row
 from skijump.models.states import PHASES, AircraftState, CarrierState, Event, GearState
 
 READY_THROTTLE = 0.99  # throttle at or above which the aircraft on the holdback reports ready (full AB)
@@ -77,8 +77,7 @@ class TakeoffDynamics:
         """Records at the current state without stepping (the initial step)."""
         stage = stage_at(carrier)
         self._throttle = controls.throttle
-        dyn.rhs(self.model.kernel, self.y, stage, np.asarray(wind_I, dtype=float), controls.array(), self.anchors,
-                np.empty_like(self.y), np.empty(2 * self.model.n_legs), self.diag)
+        self.model.rhs_into(self.y, stage, wind_I, controls, self.anchors, self.diag)
         return self.records(stage)
 
     def advance(self, dt: float, carrier: CarrierState, wind_I, throttle: float, stick_pitch: float,
@@ -109,25 +108,18 @@ class TakeoffDynamics:
                 if math.isfinite(te):
                     events.append(Event(float(te), kind, float(speed), detail))
         self.t += dt
-        stage = self._stage
-        self._track(stage, events)
+        state, gear = self.records(self._stage)
+        self._track(state, events)
         if low <= 0.0 and not self.ended:
             self.ended = True
             events.append(Event(self.t, "touchdown", float(low), "a wheel reached the mean sea surface"))
-        state, gear = self.records(stage)
         return state, gear, events
 
-    def height_above_sea(self, stage: np.ndarray) -> float:
-        """c.m. height above the mean sea surface (m) at carrier ``stage``."""
-        y = self.y
-        return float(-(stage[C_POS + 2] + stage[C_R + 2] * y[0] + stage[C_R + 5] * y[1] + stage[C_R + 8] * y[2]))
-
-    def _track(self, stage: np.ndarray, events: list[Event]) -> None:
+    def _track(self, state: AircraftState, events: list[Event]) -> None:
         """Lowest point and maximum angle of attack after the deck exit (first extremum, hysteresis)."""
         if self.phase_code != integ.AIRBORNE:
             return
-        h = self.height_above_sea(stage)
-        a = float(self.diag[dyn.DG_ALPHA])
+        h, a = state.height_above_sea, state.alpha
         if not self._aoa_done:
             if a > self._a_max[0]:
                 self._a_max = (a, self.t)
