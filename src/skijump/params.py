@@ -357,7 +357,7 @@ class Section(Spec):
     def _validate_fields(self, value: Mapping[str, Any], path: str) -> Config:
         merged: dict[str, Any] = {}
         if self.data_file is not None:
-            name = self.data_file.format_map({**DATA_CONTEXT_DEFAULTS, **DATA_CONTEXT.get()})
+            name = data_name(self.data_file)
             merged.update(load_data_file(name, self.fields))
         out: dict[str, Any] = {}
         for key, spec in self.fields.items():
@@ -376,6 +376,16 @@ class Section(Spec):
 
     def describe(self) -> str:
         return f"a section ({self.doc})"
+
+
+def data_name(template: str) -> str:
+    """A data file name (under ``skijump/data``) with its placeholders filled in as the scenario selects."""
+    return template.format_map({**DATA_CONTEXT_DEFAULTS, **DATA_CONTEXT.get()})
+
+
+def data_path(name: str) -> Path:
+    """The path of data file (or folder) ``name`` under ``skijump/data``."""
+    return DATA_DIR / name
 
 
 def _short(value: Any) -> str:
@@ -400,7 +410,7 @@ def load_data_file(name: str, fields: Mapping[str, Spec]) -> dict[str, Any]:
 
     Entries absent from the file are left to the caller's defaults; unknown entries are errors.
     """
-    path = DATA_DIR / name
+    path = data_path(name)
     raw = load_yaml(path, "data file")
     if not isinstance(raw, Mapping):
         raise ConfigError(name, "a data file must be a mapping of parameter names to values")

@@ -29,6 +29,7 @@ from skijump.tools.analysis import (
     analyze,
     deck_under_cm,
     histories_from_bag,
+    quantity,
     summary_from_result,
     summary_preview,
 )
@@ -87,17 +88,20 @@ def test_bag_histories_equal_the_runner_histories(run):
 def test_summary_of_the_bag_equals_the_in_process_summary(run):
     cfg, result, _, out, rows = run
     want = summary_from_result(result, cfg, run="first")
-    assert list(rows[0]) == list(ALL_COLUMNS)
-    for c in ALL_COLUMNS:
+    # the fixed columns, then three per leg by name, in the aircraft's order
+    columns = [*ALL_COLUMNS, *(f"leg_{g}_max_{q}" for g in ("nose", "right_main", "left_main")
+                               for q in ("stroke_m", "load_kN", "strut_kN"))]
+    assert list(rows[0]) == columns
+    for c in columns:
         assert same(rows[0][c], want[c]), (c, rows[0][c], want[c])
     # the same bag under another label gives the same figures
-    assert all(same(rows[1][c], want[c]) for c in ALL_COLUMNS if c != "run")
+    assert all(same(rows[1][c], want[c]) for c in columns if c != "run")
     # summary.csv holds the rows at full precision, columns in order
     with (out / "summary.csv").open() as f:
         table = list(csv.DictReader(f))
-    assert list(table[0]) == list(ALL_COLUMNS)
+    assert list(table[0]) == columns
     assert [r["run"] for r in table] == ["first", "second"]
-    for c in ALL_COLUMNS:
+    for c in columns:
         if isinstance(want[c], float):
             assert same(float(table[0][c]), want[c]), c
     # summary.md: one line per quantity (name, a value per run side by side, unit), every column but "run"
@@ -105,8 +109,9 @@ def test_summary_of_the_bag_equals_the_in_process_summary(run):
     table = [line for line in md.splitlines() if line.startswith("|")]
     assert table[0] == "| quantity | first | second | unit |"
     body = [[cell.strip() for cell in line.strip("|").split("|")] for line in table[2:]]
-    assert [b[0] for b in body] == [QUANTITIES[c][0] for c in ALL_COLUMNS if c != "run"]
-    assert [b[-1] for b in body] == [QUANTITIES[c][1] for c in ALL_COLUMNS if c != "run"]
+    assert [b[0] for b in body] == [quantity(c)[0] for c in columns if c != "run"]
+    assert [b[-1] for b in body] == [quantity(c)[1] for c in columns if c != "run"]
+    assert body[-1][0] == "largest strut force, leg left_main"
     exit_line = body[[c for c in ALL_COLUMNS if c != "run"].index("exit_speed_deck_mps")]
     assert exit_line[1] == exit_line[2] == f"{want['exit_speed_deck_mps']:.3f}"
 
@@ -154,6 +159,9 @@ def test_summary_agrees_with_the_events(run):
     # whole-run maxima: strokes and tyre loads of the runner's histories
     assert row["max_stroke_nose_m"] == np.max(H["stroke_nose"])
     assert row["max_load_main_kN"] == max(np.max(H["normal_right_main"]), np.max(H["normal_left_main"])) / 1e3
+    for g in ("nose", "right_main", "left_main"):  # and each leg by name
+        assert row[f"leg_{g}_max_stroke_m"] == np.max(H[f"stroke_{g}"])
+        assert row[f"leg_{g}_max_load_kN"] == np.max(H[f"normal_{g}"]) / 1e3
     assert row["complete"] is True and row["end_reason"] == "end time"
     # one time base: the run's end counts from the release too (the end event at the final step)
     assert row["end_after_release_s"] == pytest.approx(result.event("end").t - rel.t, abs=1e-9)

@@ -13,7 +13,7 @@ import yaml
 
 from skijump.errors import ConfigError
 from skijump.record.bag import open_bag
-from skijump.sim.histories import NAMES, UNITS
+from skijump.sim.histories import NAMES, UNITS, leg_columns, unit
 from skijump.sim.scenario import validate_scenario
 from skijump.tools.analysis import histories_from_bag
 from skijump.tools.export import export
@@ -33,7 +33,10 @@ def bag(tmp_path_factory) -> Path:
 
 def test_every_history_has_a_unit() -> None:
     assert set(NAMES) <= set(UNITS)
-    assert UNITS["t"] == "s" and UNITS["alpha"] == "rad" and UNITS["normal_nose"] == "N"
+    assert UNITS["t"] == "s" and UNITS["alpha"] == "rad" and unit("normal_nose") == "N"
+    # a gear column of any leg name has its quantity's unit; an unknown name has none
+    assert [unit(c) for c in leg_columns(["tail_wheel"])] == ["m", "m", "N", "N"]
+    assert unit("speed_of_light") is None and unit("stroke_") is None
 
 
 def test_csv_holds_the_histories_at_full_precision_with_units_in_the_header(bag: Path) -> None:
@@ -43,7 +46,7 @@ def test_csv_holds_the_histories_at_full_precision_with_units_in_the_header(bag:
     with path.open() as f:
         rows = list(csv.reader(f))
     names = list(H)  # histories order, carrier_pitch_rate included
-    assert rows[0] == [f"{n} [{UNITS[n]}]" for n in names]
+    assert rows[0] == [f"{n} [{unit(n)}]" for n in names]
     assert len(rows) == 1 + len(H["t"])
     got = np.array([[float(x) for x in r] for r in rows[1:]])
     for j, n in enumerate(names):
@@ -58,7 +61,7 @@ def test_parquet_holds_the_same_columns_with_their_units(bag: Path, tmp_path: Pa
     assert table.num_rows == len(H["t"])
     assert table.schema.metadata[b"skijump.scenario"] == b"paper_sea_state_4"
     for field, (n, values) in zip(table.schema, H.items(), strict=True):
-        assert field.name == f"{n} [{UNITS[n]}]" and field.metadata[b"unit"] == UNITS[n].encode()
+        assert field.name == f"{n} [{unit(n)}]" and field.metadata[b"unit"] == str(unit(n)).encode()
         np.testing.assert_array_equal(table.column(field.name).to_numpy(), values, err_msg=n)
     assert not math.isnan(table.column("t [s]").to_numpy()[-1])
 

@@ -24,14 +24,14 @@ def test_every_data_folder_is_a_type():
     assert {"su33", "mig29k"} <= set(AIRCRAFT_TYPES) and {"kuznetsov", "vikramaditya"} <= set(CARRIER_TYPES)
     for t in AIRCRAFT_TYPES:
         assert {p.name for p in (DATA_DIR / "aircraft" / t).iterdir()} >= {
-            "airframe.yaml", "engine.yaml", "aero.yaml", "ground_effect.yaml", "gear_nose.yaml", "gear_main.yaml"}
+            "airframe.yaml", "engine.yaml", "aero.yaml", "ground_effect.yaml", "gear.yaml"}
 
 
 def test_the_types_select_the_data_files():
     sc = scenario_from_sections({"aircraft": {"type": "mig29k"}, "carrier": {"type": "vikramaditya"}})
     # values that exist only in the MiG-29K and Vikramaditya files (against the Su-33 / Kuznetsov defaults)
     assert (sc.aircraft.wing_area_m2, sc.aircraft.span_m) == (42.0, 11.99)
-    assert sc.aircraft.gear.main.tyre_radius_m == 0.42 and sc.aircraft.engine.thrust_ab_n[0] == 176600.0
+    assert sc.aircraft.gear.units.main.tyre_radius_m == 0.42 and sc.aircraft.engine.thrust_ab_n[0] == 176600.0
     assert sc.deck.exit_angle_deg == 14.0 and sc.carrier.hull.draft_m == 10.2
     default = scenario_from_sections({})
     assert (default.aircraft.type, default.aircraft.wing_area_m2, default.deck.exit_angle_deg) == ("su33", 62.0, 12.0)
@@ -65,5 +65,5 @@ def test_the_mig29k_takes_off_from_vikramaditya(mig):
     assert np.all(H["height"][after] > 10.0)
     assert row["max_aoa_deg"] < 30.0
     # the gear stays inside its strokes (bottoming would need more than the full stroke)
-    assert row["max_stroke_main_m"] < sc.aircraft.gear.main.stroke_m
-    assert row["max_stroke_nose_m"] < sc.aircraft.gear.nose.stroke_m
+    assert row["max_stroke_main_m"] < sc.aircraft.gear.units.main.stroke_m
+    assert row["max_stroke_nose_m"] < sc.aircraft.gear.units.nose.stroke_m

@@ -29,7 +29,7 @@ def main_leg() -> gear.Leg:
 
 def test_static_stroke_is_polytropic_solution(main_leg):
     st = main_leg.strut
-    cfg = gear.MAIN_SPEC.validate({}, "main")
+    cfg = gear.SPEC.validate({}, "aircraft.gear").units.main
     for load in (50e3, 120e3, 200e3):
         s = st.static_stroke(load)
         # independent closed form from the data file values: p0 A (V0/(V0 - A s))^n = F
@@ -44,7 +44,7 @@ def test_damping_orifice_smaller_on_rebound(main_leg):
     s = 0.2
     comp = st.force(s, 1.0) - st.air_force(s) - st.friction_force(s, 1.0, 0.0)
     reb = st.force(s, -1.0) - st.air_force(s) - st.friction_force(s, -1.0, 0.0)
-    cfg = gear.MAIN_SPEC.validate({}, "main")
+    cfg = gear.SPEC.validate({}, "aircraft.gear").units.main
     assert -reb / comp == pytest.approx(1 / cfg.rebound_area_ratio**2, rel=1e-12)  # F ~ 1/A_o^2
 
 
@@ -84,7 +84,7 @@ def reference_rhs(cfg):
 
 
 def test_drop_test_matches_solve_ivp_and_conserves_energy(main_leg):
-    cfg = gear.MAIN_SPEC.validate({}, "main")
+    cfg = gear.SPEC.validate({}, "aircraft.gear").units.main
     st, ty, m = main_leg.strut, main_leg.tyre, main_leg.m
     f_ref, _ = reference_rhs(cfg)
 
@@ -180,6 +180,6 @@ def test_tyre_curve_passes_its_rating_stiffens_and_bottoms(leg):
 def test_bottoming_below_rating_is_refused():
     from skijump.errors import ConfigError
 
-    cfg = gear.MAIN_SPEC.validate({"tyre_bottoming_m": 0.05}, "main")
+    cfg = gear.SPEC.validate({"units": {"main": {"tyre_bottoming_m": 0.05}}}, "aircraft.gear").units.main
     with pytest.raises(ConfigError, match="tyre_bottoming_m"):
         gear.leg_row(cfg, 1.0, True)

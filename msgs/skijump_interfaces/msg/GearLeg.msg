@@ -1,5 +1,5 @@
 # One landing-gear leg: oleo-pneumatic strut (prismatic joint) and tyre.
-string name               # "nose", "right_main" or "left_main"
+string name               # the leg's name in the aircraft's gear.yaml (e.g. "nose", "right_main", "left_main")
 float64 stroke            # strut compression from fully extended, m
 float64 stroke_rate       # d(stroke)/dt, positive compressing, m/s
 float64 tyre_deflection   # tyre compression against the local deck surface, m (>= 0)

@@ -35,8 +35,9 @@ extension direction), the axle at full extension ``g_ext`` (B, m), the unsprung 
 (the paper's G_i, section 3.4). Axle at stroke s: ``g = g_ext - s e``.
 
 Units SI; frames: strut quantities are scalars along ``e``; tyre quantities in the deck contact
-frame D_i (normal, tangent, lateral). Parameters: ``data/su33_gear_nose.yaml``,
-``data/su33_gear_main.yaml`` (tags DOC/REC/EST as in the datasheet).
+frame D_i (normal, tangent, lateral). Parameters: the aircraft folder's ``gear.yaml`` (the legs: name,
+unit, role, side) and one ``gear_<unit>.yaml`` per unit (e.g. ``data/aircraft/su33/gear_nose.yaml``,
+``gear_main.yaml``; tags DOC/REC/EST as in the datasheet); :class:`GearSpec`.
 
 Compiled core: a leg is one row of floats (:func:`leg_row`, columns named by the ``L_*`` indices);
 the formulas above are the compiled functions ``strut_*`` and ``tyre_*`` (:mod:`skijump.compiled`),
@@ -46,11 +47,15 @@ which both the aircraft kernel and the :class:`Strut` / :class:`Tyre` objects ca
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
 from skijump.compiled import kernel
-from skijump.params import Number, Section
+from skijump.errors import ConfigError
+from skijump.params import Choice, Config, ListOf, Number, Section, Text, data_name, data_path
+from skijump.yamlsafe import short
 
 LEG_FIELDS = {
     # geometry (body frame B: x forward, y right, z down; origin at the aircraft c.m.)
@@ -89,10 +94,101 @@ LEG_FIELDS = {
     "side_velocity_m_s": Number("m/s", 1e-4, 1.0, doc="smoothing speed v_y0 of the lateral friction"),
 }
 
-NOSE_SPEC = Section("nose gear leg (strut + tyre)", LEG_FIELDS, data_file="aircraft/{aircraft}/gear_nose.yaml")
-MAIN_SPEC = Section("main gear legs, right and left mirrored (strut + tyre)", LEG_FIELDS,
-                    data_file="aircraft/{aircraft}/gear_main.yaml")
-SPEC = Section("landing gear", {"nose": NOSE_SPEC, "main": MAIN_SPEC})
+ROLES = ("nose", "main", "tail")
+"""What a leg is for: ``main`` legs carry the holdback restraint and time the deck exit (the trim and
+the summary's ``*_main`` columns); ``nose`` legs give the summary's ``*_nose`` columns; ``tail`` legs
+neither. An aircraft needs at least one main leg and one other."""
+SIDES = {"centre": 0.0, "right": 1.0, "left": -1.0}
+PAIR = "pair"  # side of a mirrored pair: legs right_<name> (y_B = +axle_y_m) and left_<name> (-axle_y_m)
+MAX_LEGS = 16
+
+LEG_SPEC = Section("gear leg unit (strut + tyre): aircraft/<type>/gear_<unit>.yaml", LEG_FIELDS)
+LEG_ENTRY = Section("one entry of gear.legs", {
+    "name": Text(max_len=40, doc="leg name (a letter, then letters, digits, '_'); with side pair the prefix-less name"),
+    "unit": Text(max_len=40, doc="the leg's strut and tyre: data file gear_<unit>.yaml of the aircraft folder"),
+    "role": Choice(ROLES, doc="nose, main or tail (ROLES)"),
+    "side": Choice((*SIDES, PAIR), default="centre",
+                   doc="centre (y_B = 0), right (+axle_y_m), left (-axle_y_m), or pair: right_<name>, left_<name>"),
+    "axle_x_m": Number("m", -20.0, 20.0, default=None, doc="axle x_B at full extension, instead of the unit's"),
+})
+LEGS_SPEC = Section("gear legs", {"legs": ListOf(LEG_ENTRY, min_len=1, max_len=MAX_LEGS)},
+                    data_file="aircraft/{aircraft}/gear.yaml")
+
+
+def _name_error(value: Any) -> bool:
+    return not isinstance(value, str) or not value.isidentifier()
+
+
+class GearSpec(Section):
+    """The landing gear: ``legs`` (data file ``gear.yaml``: name, unit, role, side, optional axle x; a
+    mirrored pair written once with ``side: pair``) and ``units``, the strut and tyre of each unit the
+    legs name (data file ``gear_<unit>.yaml``; a scenario's ``units.<unit>.<field>`` overrides it).
+
+    Validated, ``legs`` holds one entry per leg (pairs expanded, side centre/right/left) in the
+    aircraft's order, the order of every gear record, history and figure."""
+
+    def validate(self, value: Any, path: str) -> Config:
+        value = {} if value is None else value
+        if not isinstance(value, Mapping):
+            raise ConfigError(path, f"{short(repr(value))} is not a mapping; expected {self.describe()}")
+        for key in value:
+            if key not in ("legs", "units"):
+                raise ConfigError(f"{path}.{short(str(key))}", "unknown key; allowed keys here: legs, units")
+        raw = value.get("legs")
+        if isinstance(raw, list | tuple):  # an unset axle_x_m may be written null (a dumped scenario)
+            raw = [{k: v for k, v in e.items() if v is not None} if isinstance(e, Mapping) else e for e in raw]
+        entries = LEGS_SPEC.validate({} if raw is None else {"legs": raw}, path).legs
+        legs: list[Config] = []
+        paths: list[str] = []
+        for i, e in enumerate(entries):
+            p = f"{path}.legs[{i}]"
+            for key in ("name", "unit"):
+                if _name_error(e[key]):
+                    raise ConfigError(f"{p}.{key}", f"{short(repr(e[key]))} is not a name (a letter, then letters, digits, '_')")
+            names = [f"{s}_{e.name}" for s in ("right", "left")] if e.side == PAIR else [e.name]
+            for name, side in zip(names, ("right", "left") if e.side == PAIR else (e.side,), strict=True):
+                if any(leg.name == name for leg in legs):
+                    raise ConfigError(f"{p}.name", f"leg name {name!r} is given twice; every leg needs its own name")
+                legs.append(Config({**e.to_dict(), "name": name, "side": side}, p))
+                paths.append(p)
+        roles = [leg.role for leg in legs]
+        if "main" not in roles or all(r == "main" for r in roles):
+            raise ConfigError(f"{path}.legs", f"roles {roles}: an aircraft needs at least one main leg (holdback, "
+                              "deck exit) and one other (nose or tail)")
+        units = list(dict.fromkeys(leg.unit for leg in legs))
+        over = value.get("units") or {}
+        if not isinstance(over, Mapping):
+            raise ConfigError(f"{path}.units", f"{short(repr(over))} is not a mapping of unit names to fields")
+        for key in over:
+            if key not in units:
+                raise ConfigError(f"{path}.units.{short(str(key))}", f"no leg uses this unit; units: {', '.join(units)}")
+        folder = data_name("aircraft/{aircraft}")
+        cfgs = {}
+        for u in units:
+            name = f"{folder}/gear_{u}.yaml"
+            if not data_path(name).is_file():
+                i = next(i for i, e in enumerate(entries) if e.unit == u)
+                raise ConfigError(f"{path}.legs[{i}].unit", f"{u!r}: no data file {name}; units of this aircraft: "
+                                  + ", ".join(sorted(f.stem[5:] for f in data_path(folder).glob("gear_*.yaml"))))
+            cfgs[u] = Section(LEG_SPEC.doc, LEG_FIELDS, data_file=name).validate(over.get(u), f"{path}.units.{u}")
+        for leg, p in zip(legs, paths, strict=True):
+            if leg.side == "centre" and cfgs[leg.unit].axle_y_m != 0.0:
+                raise ConfigError(f"{p}.side", f"leg {leg.name!r} is on the centreline but its unit's axle_y_m "
+                                  f"is {cfgs[leg.unit].axle_y_m:g} m; give side right, left or pair")
+        return Config({"legs": tuple(legs), "units": Config(cfgs, f"{path}.units")}, path)
+
+SPEC = GearSpec("landing gear: legs (gear.yaml) and their units (gear_<unit>.yaml)")
+
+
+def leg_names(cfg) -> tuple[str, ...]:
+    """The leg names of a validated gear config, in the aircraft's order."""
+    return tuple(leg.name for leg in cfg.legs)
+
+
+def leg_roles(cfg) -> dict[str, str]:
+    """Leg name -> role (ROLES) of a validated gear config."""
+    return {leg.name: leg.role for leg in cfg.legs}
+
 
 # -- a leg as one row of floats (the compiled kernel's view) ------------------------------------------
 (L_GX, L_GY, L_GZ, L_EX, L_EY, L_EZ, L_MASS, L_MAIN,
@@ -101,23 +197,20 @@ SPEC = Section("landing gear", {"nose": NOSE_SPEC, "main": MAIN_SPEC})
 LEG_WIDTH = 32
 
 
-def leg_row(cfg, side: float, main: bool) -> np.ndarray:
-    """The row of one leg from its validated config; ``side`` +1 right, -1 left, 0 on the centreline."""
+def leg_row(cfg, side: float, main: bool, axle_x: float | None = None) -> np.ndarray:
+    """The row of one leg from its unit's validated config; ``side`` +1 right, -1 left, 0 on the
+    centreline; ``axle_x`` (m) the axle x_B instead of the unit's."""
     if cfg.gas_volume_m3 <= cfg.air_area_m2 * cfg.stroke_m:
-        from skijump.errors import ConfigError
-
         raise ConfigError("gas_volume_m3", f"{cfg.gas_volume_m3:g} m^3 must exceed A_a*S = "
                           f"{cfg.air_area_m2 * cfg.stroke_m:g} m^3")
     if cfg.tyre_bottoming_m <= cfg.tyre_rated_deflection_m:
-        from skijump.errors import ConfigError
-
         raise ConfigError("tyre_bottoming_m", f"{cfg.tyre_bottoming_m:g} m must exceed the rated deflection "
                           f"{cfg.tyre_rated_deflection_m:g} m")
     rake = math.radians(cfg.rake_deg)
     oil = cfg.oil_density_kg_m3 * cfg.oil_area_m2**3
     cdo = cfg.discharge_coeff * cfg.orifice_area_m2
     row = np.empty(LEG_WIDTH)
-    row[[L_GX, L_GY, L_GZ]] = cfg.axle_x_m, side * cfg.axle_y_m, cfg.axle_z_m
+    row[[L_GX, L_GY, L_GZ]] = cfg.axle_x_m if axle_x is None else axle_x, side * cfg.axle_y_m, cfg.axle_z_m
     row[[L_EX, L_EY, L_EZ]] = math.sin(rake), 0.0, math.cos(rake)
     row[L_MASS], row[L_MAIN] = cfg.unsprung_mass_kg, 1.0 if main else 0.0
     row[L_S], row[L_A], row[L_P0], row[L_V0], row[L_N] = (cfg.stroke_m, cfg.air_area_m2, cfg.preload_pa,
@@ -285,9 +378,11 @@ class Tyre:
 class Leg:
     """One gear leg: strut axis and axle position in B, unsprung mass, strut and tyre."""
 
-    def __init__(self, name: str, cfg, side: float, main: bool) -> None:
+    def __init__(self, name: str, cfg, side: float, main: bool, axle_x: float | None = None,
+                 role: str | None = None) -> None:
         self.name = name
-        self.row = leg_row(cfg, side, main)
+        self.role = role or ("main" if main else "nose")
+        self.row = leg_row(cfg, side, main, axle_x)
         self.gx, self.gy, self.gz = (float(self.row[i]) for i in (L_GX, L_GY, L_GZ))
         self.ex, self.ey, self.ez = (float(self.row[i]) for i in (L_EX, L_EY, L_EZ))
         self.m = float(self.row[L_MASS])
@@ -301,7 +396,8 @@ class Leg:
 
 
 class LandingGear:
-    """The legs in the paper's order (nose, right main, left main); ``rows`` stacks their rows."""
+    """The legs in the aircraft's order (``gear.yaml``; the Su-33's: nose, right main, left main, the
+    paper's i = 1, 2, 3); ``rows`` stacks their rows."""
 
     def __init__(self, legs: tuple[Leg, ...]) -> None:
         self.legs = legs
@@ -309,8 +405,12 @@ class LandingGear:
 
     @classmethod
     def from_config(cls, cfg) -> LandingGear:
-        return cls((Leg("nose", cfg.nose, 0.0, False), Leg("right_main", cfg.main, 1.0, True),
-                    Leg("left_main", cfg.main, -1.0, True)))
+        return cls(tuple(Leg(leg.name, cfg.units[leg.unit], SIDES[leg.side], leg.role == "main", leg.axle_x_m,
+                             leg.role) for leg in cfg.legs))
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(leg.name for leg in self.legs)
 
     @property
     def unsprung_mass(self) -> float:

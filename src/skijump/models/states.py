@@ -55,10 +55,6 @@ class WindSample(NamedTuple):
 PHASES = ("holdback", "deck_run", "ramp", "airborne")
 """Takeoff phases, in order; the index is the ``phase`` code carried by the ROS message."""
 
-GEAR_NAMES = ("nose", "right_main", "left_main")
-"""Gear order everywhere (the paper's i = 1, 2, 3)."""
-
-
 class AircraftState(NamedTuple):
     """The aircraft's state at time ``t`` (s), relative to the carrier and to the inertial frame."""
 
@@ -82,8 +78,10 @@ class AircraftState(NamedTuple):
 
 
 class GearLeg(NamedTuple):
-    """One gear leg (nose, right main or left main) at time t."""
+    """One gear leg at time t, named as in the aircraft's ``gear.yaml`` (the Su-33's: nose, right_main,
+    left_main)."""
 
+    name: str
     stroke: float  # strut compression from fully extended, m
     stroke_rate: float  # m/s, positive compressing
     tyre_deflection: float  # m, >= 0
@@ -95,7 +93,7 @@ class GearLeg(NamedTuple):
 
 class GearState(NamedTuple):
     t: float
-    legs: tuple[GearLeg, GearLeg, GearLeg]  # in GEAR_NAMES order
+    legs: tuple[GearLeg, ...]  # in the aircraft's leg order (``models.gear.GearSpec``)
 
 
 class PilotInput(NamedTuple):

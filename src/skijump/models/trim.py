@@ -1,11 +1,12 @@
 """Initial state: the trimmed holdback equilibrium (the paper's initial-states module, its Fig. 4).
 
 Unknowns (longitudinal, aircraft symmetric about its x-z plane, on the deck centreline):
-``u = (z_BS, theta_BS, s_nose, s_main, e)`` -- c.m. height in S, pitch of B relative to S, nose and
-main strut strokes (every nose leg alike, every main leg alike), and the holdback stretch e (restraint anchor = main axle x - e).
-The main axles are placed at the takeoff position ``x_start`` (Deck.start_x), which fixes x_BS.
+``u = (z_BS, theta_BS, s_1, ..., s_m, e)`` -- c.m. height in S, pitch of B relative to S, one strut
+stroke per group of alike legs (:func:`stroke_groups`: legs that are mirror images share a stroke; the
+Su-33's groups are the nose and the main pair), and the holdback stretch e (restraint anchor = main axle x - e).
+The first main axle is placed at the takeoff position ``x_start`` (Deck.start_x), which fixes x_BS.
 Equations: the accelerations of eqs. (1)-(3) vanish, i.e. ``Aircraft.derivatives`` gives
-``(x'', z'', q', s_nose'', s_main'') = 0`` with zero velocities, solved by scipy's ``root``
+``(x'', z'', q', s_1'', ..., s_m'') = 0`` (each group's first leg) with zero velocities, solved by scipy's ``root``
 (Powell hybrid) to machine precision.
 
 The carrier is frozen at its t0 attitude without roll (pitch and yaw kept, angular velocity and
@@ -34,7 +35,7 @@ from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, stage_at
 from skijump.models.aircraft.dynamics import P_RHO, rhs, work_size
 from skijump.models.frames import euler_to_matrix, matrix_to_quat, rot_y
-from skijump.models.gear import L_EX, L_EZ, L_GX, L_GZ, L_MAIN
+from skijump.models.gear import L_EX, L_EZ, L_GX, L_GY, L_GZ
 from skijump.models.states import CarrierState
 
 N_CONTINUATION = 3  # thrust steps 0 -> throttle (Powell's method converges from each previous solution)
@@ -53,34 +54,54 @@ def _frozen_carrier(c: CarrierState) -> CarrierState:
                         np.array([0.0, c.euler[1], c.euler[2]]), zero, zero, zero, R)
 
 
-def _state(model: Aircraft, u, x_start: float, R_IS, omega_S) -> np.ndarray:
-    return holdback_state(np.asarray(u[:4], dtype=float), x_start, np.asarray(R_IS, dtype=float),
-                          np.asarray(omega_S, dtype=float), model.kernel.legs, model.main_legs[0])
+def stroke_groups(model: Aircraft) -> np.ndarray:
+    """Group index of each leg (int array, groups numbered in order of first appearance): legs whose
+    rows are equal but for the sign of y_B (a mirrored pair) share a stroke in the trim."""
+    keys: list[bytes] = []
+    out = np.empty(model.n_legs, dtype=np.int64)
+    for i, row in enumerate(model.kernel.legs):
+        r = row.copy()
+        r[L_GY] = abs(r[L_GY])
+        if r.tobytes() not in keys:
+            keys.append(r.tobytes())
+        out[i] = keys.index(r.tobytes())
+    return out
+
+
+def _state(model: Aircraft, u, x_start: float, R_IS, omega_S, group: np.ndarray) -> np.ndarray:
+    m = int(group.max()) + 1
+    return holdback_state(np.asarray(u[:m + 2], dtype=float), x_start, np.asarray(R_IS, dtype=float),
+                          np.asarray(omega_S, dtype=float), model.kernel.legs, model.main_legs[0], group)
 
 
 @kernel
-def holdback_residual(K, u, x_start, R_IS, stage, wind, u_ctl, i_leg, i_nose, i_main, out):
-    """The accelerations that vanish at the trim (into ``out``): with the holdback engaged (5 unknowns,
-    u[4] its stretch e) x'', then z'', q', the nose and main stroke accelerations; released, the last four."""
+def holdback_residual(K, u, x_start, R_IS, stage, wind, u_ctl, i_leg, group, firsts, out):
+    """The accelerations that vanish at the trim (into ``out``): with the holdback engaged (m + 3
+    unknowns for m stroke groups, u[m + 2] its stretch e) x'', then z'', q' and the stroke acceleration
+    of each group's first leg ``firsts``; released, all but x''."""
     legs = K.legs
     n = legs.shape[0]
-    y = holdback_state(u, x_start, R_IS, np.zeros(3), legs, i_leg)
-    with_holdback = out.shape[0] == 5
-    anchors = np.full(n, x_start - (u[4] if with_holdback else 0.0))
+    m = firsts.shape[0]
+    y = holdback_state(u, x_start, R_IS, np.zeros(3), legs, i_leg, group)
+    with_holdback = out.shape[0] == m + 3
+    anchors = np.full(n, x_start - (u[m + 2] if with_holdback else 0.0))
     dy = np.empty(y.shape[0])
     rhs(K, y, stage, wind, u_ctl, anchors, dy, np.empty(work_size(n)), np.empty(0))
     k = 0
     if with_holdback:
         out[0] = dy[3]
         k = 1
-    out[k], out[k + 1], out[k + 2], out[k + 3] = dy[5], dy[11], dy[i_nose], dy[i_main]
+    out[k], out[k + 1] = dy[5], dy[11]
+    for j in range(m):
+        out[k + 2 + j] = dy[13 + n + firsts[j]]
 
 
 @kernel
-def holdback_state(u, x_start, R_IS, omega_S, legs, i_main):
-    """State vector of the unknowns u = (z_BS, theta_BS, s_nose, s_main): main axle ``i_main`` at
-    x_start, every main leg at s_main and every other at s_nose, at rest relative to S."""
-    z, th, sn, sm = u[0], u[1], u[2], u[3]
+def holdback_state(u, x_start, R_IS, omega_S, legs, i_main, group):
+    """State vector of the unknowns u = (z_BS, theta_BS, s_1, ..., s_m): main axle ``i_main`` at
+    x_start, leg i at the stroke of its group ``group[i]``, at rest relative to S."""
+    z, th = u[0], u[1]
+    sm = u[2 + group[i_main]]
     R_SB = rot_y(th)
     L = legs[i_main]
     gx, gz = L[L_GX] - sm * L[L_EX], L[L_GZ] - sm * L[L_EZ]
@@ -90,7 +111,7 @@ def holdback_state(u, x_start, R_IS, omega_S, legs, i_main):
     y[6:10] = matrix_to_quat(R_IS @ R_SB)
     y[10:13] = R_SB.T @ omega_S
     for i in range(n):
-        y[13 + i] = sm if legs[i, L_MAIN] != 0.0 else sn
+        y[13 + i] = u[2 + group[i]]
     return y
 
 
@@ -101,32 +122,38 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     cs = stage_at(frozen)
     wind = np.array([float(v) for v in wind_I])
     legs = model.gear.legs
-    nose, main = legs[next(i for i, leg in enumerate(legs) if not leg.main)], legs[model.main_legs[0]]
+    group = stroke_groups(model)
+    m = int(group.max()) + 1
+    firsts = np.array([list(group).index(j) for j in range(m)], dtype=np.int64)
+    others = [leg for leg in legs if not leg.main]
+    nose, main = others[0], legs[model.main_legs[0]]
     n_main = len(model.main_legs)
-    i_nose, i_main = 13 + model.n_legs + legs.index(nose), 13 + model.n_legs + model.main_legs[0]
     flat = model.deck.surface_z(x_start)
     if not math.isfinite(flat):
         raise TrimError(f"takeoff position x_S = {x_start:g} m is off the deck")
-    # initial guess: c.m. 2.3 m above the deck, level, struts at the air-spring strokes of the weight shares;
-    # then continuation in thrust (0 -> throttle) so that each solve starts close to its solution
+    # initial guess: c.m. 2.3 m above the deck, level, struts at the air-spring strokes of the weight shares
+    # (lever rule between the mean axle x of the main legs and of the others, shared equally); then
+    # continuation in thrust (0 -> throttle) so that each solve starts close to its solution
     W = model.M * model.g
-    xn, xm = nose.gx, main.gx
+    xn = sum(leg.gx for leg in others) / len(others)
+    xm = sum(legs[i].gx for i in model.main_legs) / n_main
+    share = {True: (1.0 / n_main) * W * xn / (xn - xm), False: (1.0 / len(others)) * W * (-xm) / (xn - xm)}
     u = [flat - 0.5 * (nose.gz + main.gz), 0.0,
-         nose.strut.static_stroke(W * (-xm) / (xn - xm)), main.strut.static_stroke((1.0 / n_main) * W * xn / (xn - xm)), 0.0]
+         *(legs[i].strut.static_stroke(share[legs[i].main]) for i in firsts), 0.0]
 
     R_IS, K, i_leg = np.asarray(frozen.R_IS, dtype=float), model.kernel, model.main_legs[0]
 
     def resid(u, thr: float, with_holdback: bool):
         ctl = model.controls(thr, stick_pitch, 0.0, with_holdback).array()
-        out = np.empty(5 if with_holdback else 4)
-        holdback_residual(K, np.asarray(u, dtype=float), x_start, R_IS, cs, wind, ctl, i_leg, i_nose, i_main, out)
+        out = np.empty(m + 3 if with_holdback else m + 2)
+        holdback_residual(K, np.asarray(u, dtype=float), x_start, R_IS, cs, wind, ctl, i_leg, group, firsts, out)
         return out
 
     def solve(u, thr: float):
         """(solution, holdback engaged, converged) at throttle thr, starting from u."""
-        sol = root(lambda v: resid([*list(v), 0.0], thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
+        sol = root(lambda v: resid([*list(v), 0.0], thr, False), u[:m + 2], method="hybr", options={"xtol": 1e-13})
         u4 = list(sol.x)
-        y = _state(model, [*u4, 0.0], x_start, frozen.R_IS, np.zeros(3))
+        y = _state(model, [*u4, 0.0], x_start, frozen.R_IS, np.zeros(3), group)
         fx = model.derivatives(y, cs, wind, model.controls(thr, stick_pitch, 0.0, False))[3]
         hb = fx > 0.0
         if hb:
@@ -136,7 +163,7 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
             def stretch(v) -> float:
                 return max(model.M * resid([*list(v), 0.0], thr, True)[0] / (n_main * model.k_hb), 0.0)
 
-            sol = root(lambda v: resid([*list(v), stretch(v)], thr, True)[1:], u[:4], method="hybr",
+            sol = root(lambda v: resid([*list(v), stretch(v)], thr, True)[1:], u[:m + 2], method="hybr",
                        options={"xtol": 1e-13})
             u_new = [*list(sol.x), stretch(sol.x)]
         else:
@@ -162,9 +189,9 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
             pending.insert(0, 0.5 * (done + thr))
         else:
             raise TrimError(f"holdback trim did not converge at throttle {thr:g} (residual {worst:.3g}): {message}")
-    e = u[4] if with_hb else 0.0
+    e = u[m + 2] if with_hb else 0.0
     # place on the real carrier: attitude relative to S as trimmed, omega_BI = omega_SI
-    y0 = _state(model, u, x_start, carrier0.R_IS, carrier0.omega_S)
+    y0 = _state(model, u, x_start, carrier0.R_IS, carrier0.omega_S, group)
     return y0, model.anchors(x_start - e)
 
 

@@ -30,7 +30,6 @@ from skijump_interfaces.msg import PilotInput as PilotInputMsg
 from skijump.errors import LockstepError
 from skijump.models.frames import euler_to_matrix, matrix_to_quat
 from skijump.models.states import (
-    GEAR_NAMES,
     LAUNCH_ACTIONS,
     PHASES,
     AircraftState,
@@ -166,19 +165,19 @@ def aircraft_from_msg(m: AircraftStateMsg, t: float) -> AircraftState:
 
 
 def gear_to_msg(g: GearState, step: int) -> GearStateMsg:
-    legs = [GearLegMsg(name=n, stroke=float(L.stroke), stroke_rate=float(L.stroke_rate),
+    legs = [GearLegMsg(name=L.name, stroke=float(L.stroke), stroke_rate=float(L.stroke_rate),
                        tyre_deflection=float(L.tyre_deflection), normal_force=float(L.normal_force),
                        friction_force=float(L.friction_force), strut_force=float(L.strut_force), contact=bool(L.contact))
-            for n, L in zip(GEAR_NAMES, g.legs, strict=True)]
+            for L in g.legs]
     m = GearStateMsg(step=step, legs=legs)
     _header(m, g.t, "body")
     return m
 
 
 def gear_from_msg(m: GearStateMsg, t: float) -> GearState:
-    legs = tuple(GearLeg(L.stroke, L.stroke_rate, L.tyre_deflection, L.normal_force, L.friction_force,
+    legs = tuple(GearLeg(L.name, L.stroke, L.stroke_rate, L.tyre_deflection, L.normal_force, L.friction_force,
                          L.strut_force, L.contact) for L in m.legs)
-    return GearState(t=t, legs=legs)  # type: ignore[arg-type]
+    return GearState(t=t, legs=legs)
 
 
 def event_to_msg(e: Event, step: int) -> EventMsg:

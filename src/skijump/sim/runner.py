@@ -19,6 +19,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from skijump.models.gear import leg_names
 from skijump.models.states import Event, LsoStatus
 from skijump.sim.histories import Histories
 from skijump.sim.lockstep import dt_to_ns, step_count
@@ -44,7 +45,7 @@ HISTORY_DOC = {
     "pitch_deck": "pitch relative to the deck (S), rad",
     "flight_path": "inertial flight-path angle, rad [Fig. 11, 18]",
     "load_factor": "normal load factor n_z, -",
-    "stroke_*": "strut strokes (nose, right_main, left_main), m [Fig. 12]",
+    "stroke_*": "strut strokes, one column per leg by name (Su-33: nose, right_main, left_main), m [Fig. 12]",
     "tyre_*": "tyre deflections, m [Fig. 13]",
     "normal_*": "tyre normal forces, N",
     "strut_*": "strut forces, N",
@@ -94,7 +95,7 @@ def run(scenario, observer: Callable[[int, StepOutputs], None] | None = None) ->
     wall0 = time.perf_counter()
     world = World(scenario)
     steppers = {kind: make(scenario, world) for kind, make in STEPPERS.items()}
-    hist = Histories(step_count(scenario.sim.end_time_s, dt_to_ns(dt)) + 1)
+    hist = Histories(step_count(scenario.sim.end_time_s, dt_to_ns(dt)) + 1, leg_names(scenario.aircraft.gear))
     events: list[Event] = []
     last_inputs: list = [None, None]  # pilot input and wind last used (recorded at the final step)
 

@@ -42,10 +42,13 @@ summary.csv / summary.md: :mod:`skijump.tools.summary_table` (re-exported here).
   when the path first climbs, the dip the paper discusses, hidden in ``min_height_sea_m`` if the
   trough stays above the exit height; NaN when the height still falls at the end of the run.
 - ``sink_below_exit_m``: c.m. height at t_x minus ``min_height_sea_m`` (>= 0).
-- ``max_stroke_nose_m``, ``max_stroke_main_m``: largest strut stroke over the whole run (main: the
-  larger of the two mains), holdback included.
+- ``max_stroke_nose_m``, ``max_stroke_main_m``: largest strut stroke over the whole run of the legs
+  of role nose, main (``gear.yaml``; main: the larger of the two mains), holdback included; NaN
+  for an aircraft without a leg of that role.
 - ``max_load_nose_kN``, ``max_load_main_kN``: largest *tyre normal force* N_i (deck reaction along
   the contact normal) over the whole run. The strut forces are in ``max_strut_*_kN``.
+- ``leg_<leg>_max_stroke_m``, ``leg_<leg>_max_load_kN``, ``leg_<leg>_max_strut_kN``: the same for
+  each leg by name (:data:`~skijump.tools.summary_table.LEG_COLUMN`), after the extra columns.
 
 Extra columns follow (:data:`EXTRA_COLUMNS`): exit AoA and heights, the times of the extremes (after
 the release), the LSO's predicted deck pitch and rate at the exit (``lso_predicted_*``, from
@@ -68,7 +71,8 @@ import yaml
 
 from skijump.errors import BagError, ConfigError
 from skijump.models.frames import euler_to_matrix
-from skijump.models.states import GEAR_NAMES, Event, LsoStatus
+from skijump.models.gear import leg_roles
+from skijump.models.states import Event, LsoStatus
 from skijump.nodes.convert import (
     aircraft_from_msg,
     carrier_from_msg,
@@ -85,7 +89,9 @@ from skijump.tools.summary_table import (  # noqa: F401 - the columns are part o
     COLUMNS,
     EXTRA_COLUMNS,
     QUANTITIES,
+    leg_columns,
     markdown_table,
+    quantity,
     summary_preview,
     write_summary,
 )
@@ -137,7 +143,7 @@ def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
             raise BagError(
                 f"bag {bag.path}: {name} misses step(s) {missing[:5]}{' ...' if len(missing) > 5 else ''} of 0..{n}"
             )
-    hist = Histories(n + 1)
+    hist = Histories(n + 1, [leg.name for leg in gear[0].legs])
     last_w = last_p = None
     for k in range(n + 1):
         t = _ns(ac[k]) / NS_PER_S
@@ -224,7 +230,11 @@ def summarize(
     min_h, t_h = _extreme(t, H["height"], t_exit, np.nanargmin)
     t_trough, h_trough = first_trough(t, H["height"], t_exit)
     max_aoa = math.degrees(max_aoa)
-    mains = [g for g in GEAR_NAMES if g != "nose"]
+    roles = leg_roles(scenario.aircraft.gear)
+    noses, mains = ([g for g, r in roles.items() if r == role] for role in ("nose", "main"))
+
+    def largest(q: str, legs: list[str]) -> float:  # over the legs (nan without one)
+        return float(max(np.nanmax(H[f"{q}_{g}"]) for g in legs)) if legs else math.nan
     exit_h = at(H["height"], t_exit)
     end = first.get("end")
     row: dict[str, Any] = {
@@ -244,10 +254,10 @@ def summarize(
         "trough_height_sea_m": h_trough,
         "trough_time_s": t_trough - t_rel,
         "sink_below_exit_m": sink_below_exit(t, H["height"], t_exit),
-        "max_stroke_nose_m": float(np.nanmax(H["stroke_nose"])),
-        "max_stroke_main_m": float(max(np.nanmax(H[f"stroke_{g}"]) for g in mains)),
-        "max_load_nose_kN": float(np.nanmax(H["normal_nose"])) / 1e3,
-        "max_load_main_kN": float(max(np.nanmax(H[f"normal_{g}"]) for g in mains)) / 1e3,
+        "max_stroke_nose_m": largest("stroke", noses),
+        "max_stroke_main_m": largest("stroke", mains),
+        "max_load_nose_kN": largest("normal", noses) / 1e3,
+        "max_load_main_kN": largest("normal", mains) / 1e3,
         "exit_aoa_deg": math.degrees(at(H["alpha"], t_exit)),
         "exit_height_sea_m": exit_h,
         "lip_height_sea_m": h_lip,
@@ -257,12 +267,16 @@ def summarize(
         "lso_predicted_deck_pitch_rate_dps": math.degrees(lso.predicted_deck_pitch_rate) if lso else math.nan,
         "lso_deck_pitch_mean_deg": math.degrees(lso.deck_pitch_mean) if lso else math.nan,
         "lso_deck_pitch_significant_deg": math.degrees(lso.deck_pitch_significant) if lso else math.nan,
-        "max_strut_nose_kN": float(np.nanmax(H["strut_nose"])) / 1e3,
-        "max_strut_main_kN": float(max(np.nanmax(H[f"strut_{g}"]) for g in mains)) / 1e3,
+        "max_strut_nose_kN": largest("strut", noses) / 1e3,
+        "max_strut_main_kN": largest("strut", mains) / 1e3,
         "end_after_release_s": (t_end if math.isfinite(t_end) else float(t[-1])) - t_rel,
         "end_reason": end.detail if end is not None else "incomplete",
         "complete": bool(complete),
     }
+    for g in roles:  # each leg by name (summary_table.LEG_COLUMN)
+        row[f"leg_{g}_max_stroke_m"] = largest("stroke", [g])
+        row[f"leg_{g}_max_load_kN"] = largest("normal", [g]) / 1e3
+        row[f"leg_{g}_max_strut_kN"] = largest("strut", [g]) / 1e3
     return row
 
 

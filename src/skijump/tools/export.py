@@ -2,7 +2,7 @@
 
 One row per macro step, one column per history of :func:`skijump.tools.analysis.histories_from_bag`
 (the same arrays the figures and the summary use; ``carrier_pitch_rate`` included), named
-``<name> [<unit>]`` (units: :data:`skijump.sim.histories.UNITS`; SI, angles in rad, times in s of
+``<name> [<unit>]`` (units: :func:`skijump.sim.histories.unit`, a gear column per leg by name; SI, angles in rad, times in s of
 sim time). CSV: a header line, then the values at full precision (``repr``, NaN as ``nan``).
 Parquet: float64 columns with the same names, each field's unit also in its metadata (``unit``),
 and the scenario name in the file metadata.
@@ -17,18 +17,19 @@ from pathlib import Path
 import numpy as np
 
 from skijump.errors import ConfigError
-from skijump.sim.histories import NAMES, UNITS
+from skijump.sim.histories import unit
 
 FORMATS = ("csv", "parquet")
 
 
 def columns(H: dict[str, np.ndarray]) -> list[tuple[str, str, np.ndarray]]:
-    """(name, unit, values) of every history in H, in the histories' order, then any extra ones."""
-    names = [n for n in NAMES if n in H] + sorted(set(H) - set(NAMES))
-    missing = [n for n in names if n not in UNITS]
+    """(name, unit, values) of every history in H, in its order (the histories', the legs' columns
+    after the others)."""
+    units = {n: unit(n) for n in H}
+    missing = [n for n, u in units.items() if u is None]
     if missing:  # every exported number carries its unit
         raise ConfigError("histories", f"no unit known for {', '.join(missing)}")
-    return [(n, UNITS[n], np.asarray(H[n], dtype=float)) for n in names]
+    return [(n, str(units[n]), np.asarray(H[n], dtype=float)) for n in H]
 
 
 def header(name: str, unit: str) -> str:

@@ -35,7 +35,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from skijump.models.states import GEAR_NAMES, Event
+from skijump.models.states import Event
+from skijump.sim.histories import leg_names
 from skijump.tools.trough import first_trough
 
 MARKED = (("release", "release", "k", ":"), ("ramp_entry", "ramp entry", "C0", "--"),
@@ -64,11 +65,10 @@ class Output:
         for path, data in self.held or ():
             path.write_bytes(data)
 
-GEAR_LABELS = {
-    "nose": "nose gear",
-    "right_main": "right main gear",
-    "left_main": "left main gear",
-}
+def gear_label(leg: str) -> str:
+    """Legend of a leg by name: ``right_main`` -> "right main gear"."""
+    return leg.replace("_", " ") + " gear"
+
 
 
 def _save(fig, path: Path, out: Output) -> Path:
@@ -221,7 +221,7 @@ def plot_run(
             f"Fig. 12  Strut strokes of the landing gears ({label})",
             "stroke (m, compression +)",
             t,
-            [(GEAR_LABELS[g], H[f"stroke_{g}"]) for g in GEAR_NAMES],
+            [(gear_label(g), H[f"stroke_{g}"]) for g in leg_names(H)],
             events,
             t0,
         ),
@@ -231,7 +231,7 @@ def plot_run(
             f"Fig. 13  Tyre compressions ({label})",
             "tyre compression (m)",
             t,
-            [(GEAR_LABELS[g], H[f"tyre_{g}"]) for g in GEAR_NAMES],
+            [(gear_label(g), H[f"tyre_{g}"]) for g in leg_names(H)],
             events,
             t0,
         ),

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -26,6 +27,24 @@ EXTRA_COLUMNS = (
     "lso_deck_pitch_significant_deg", "max_strut_nose_kN", "max_strut_main_kN", "end_after_release_s", "end_reason", "complete",
 )
 ALL_COLUMNS = COLUMNS + EXTRA_COLUMNS
+LEG_COLUMN = re.compile(r"leg_(\w+?)_max_(stroke_m|load_kN|strut_kN)")
+"""The per-leg columns ``leg_<leg>_max_<quantity>``, after :data:`ALL_COLUMNS` (one set per leg by name)."""
+_LEG_QUANTITIES = {"stroke_m": ("largest strut stroke", "m"), "load_kN": ("largest tyre normal force", "kN"),
+                   "strut_kN": ("largest strut force", "kN")}
+
+
+def leg_columns(rows: Sequence[dict]) -> list[str]:
+    """The per-leg columns of ``rows``, in the order they first appear (the aircraft's leg order)."""
+    return list(dict.fromkeys(c for r in rows for c in r if LEG_COLUMN.fullmatch(c)))
+
+
+def quantity(column: str) -> tuple[str, str]:
+    """(quantity, unit) of a summary column for people."""
+    m = LEG_COLUMN.fullmatch(column)
+    if m is None:
+        return QUANTITIES[column]
+    name, u = _LEG_QUANTITIES[m.group(2)]
+    return f"{name}, leg {m.group(1)}", u
 # column -> (quantity, unit) for people: summary.md and the printed summary
 QUANTITIES = {
     "run": ("run", ""),
@@ -69,11 +88,12 @@ def write_summary(rows: list[dict], out: Path, legends: Sequence[str] | None = N
     (:func:`summary_markdown`, rounded)."""
     out.mkdir(parents=True, exist_ok=True)
     csv_path, md_path = out / "summary.csv", out / "summary.md"
+    columns = [*ALL_COLUMNS, *leg_columns(rows)]
     with csv_path.open("w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
-        w.writerow(ALL_COLUMNS)
-        for r in rows:
-            w.writerow([repr(r[c]) if isinstance(r[c], float) else r[c] for c in ALL_COLUMNS])
+        w.writerow(columns)
+        for r in rows:  # a leg another run's aircraft lacks: empty
+            w.writerow([repr(r[c]) if isinstance(r.get(c), float) else r.get(c, "") for c in columns])
     md_path.write_text(summary_markdown(rows, legends), encoding="utf-8")
     return csv_path, md_path
 
@@ -86,16 +106,18 @@ def _fmt(v: Any) -> str:
     return str(v)
 
 
-def markdown_table(rows: list[dict], columns: Sequence[str] = ALL_COLUMNS) -> str:
+def markdown_table(rows: list[dict], columns: Sequence[str] | None = None) -> str:
     """The summary as a table a person reads: one line per quantity (its name, value and unit); one
-    value column per run, side by side, headed by the run's label ("value" for a single run)."""
+    value column per run, side by side, headed by the run's label ("value" for a single run);
+    ``columns`` by default :data:`ALL_COLUMNS` and the legs' (:func:`leg_columns`)."""
+    columns = [*ALL_COLUMNS, *leg_columns(rows)] if columns is None else columns
     heads = ["value"] if len(rows) == 1 else [str(r["run"]) for r in rows]
     lines = ["| quantity | " + " | ".join(heads) + " | unit |", "|---|" + "---:|" * len(heads) + "---|"]
     for c in columns:
         if c == "run":
             continue
-        name, unit = QUANTITIES[c]
-        lines.append(f"| {name} | " + " | ".join(_fmt(r[c]) for r in rows) + f" | {unit} |")
+        name, unit = quantity(c)
+        lines.append(f"| {name} | " + " | ".join(_fmt(r.get(c, "")) for r in rows) + f" | {unit} |")
     return "\n".join(lines)
 
 

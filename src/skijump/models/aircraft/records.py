@@ -66,11 +66,11 @@ def aircraft_state(t: float, phase: str, y: np.ndarray, stage: np.ndarray, diag:
     )
 
 
-def gear_state(t: float, diag: np.ndarray, n_legs: int) -> GearState:
-    """The gear's record at t, legs in the model's order."""
+def gear_state(t: float, diag: np.ndarray, names: tuple[str, ...]) -> GearState:
+    """The gear's record at t, legs ``names`` in the model's order."""
     legs = []
-    for i in range(n_legs):
+    for i, name in enumerate(names):
         g = diag[dyn.DG_LEGS + dyn.LD_WIDTH * i:dyn.DG_LEGS + dyn.LD_WIDTH * (i + 1)].tolist()
-        legs.append(GearLeg(g[dyn.LD_STROKE], g[dyn.LD_RATE], g[dyn.LD_DEFLECTION], g[dyn.LD_NORMAL],
+        legs.append(GearLeg(name, g[dyn.LD_STROKE], g[dyn.LD_RATE], g[dyn.LD_DEFLECTION], g[dyn.LD_NORMAL],
                             g[dyn.LD_FRICTION], g[dyn.LD_STRUT], g[dyn.LD_CONTACT] != 0.0))
-    return GearState(t, tuple(legs))  # type: ignore[arg-type]
+    return GearState(t, tuple(legs))

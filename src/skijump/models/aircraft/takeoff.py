@@ -71,7 +71,7 @@ class TakeoffDynamics:
         n = self.model.n_legs
         ready = self.phase_code == integ.HOLDBACK and self._throttle >= READY_THROTTLE
         return (aircraft_state(self.t, self.phase, self.y, stage, self.diag, n, self._weight, ready),
-                gear_state(self.t, self.diag, n))
+                gear_state(self.t, self.diag, self.model.gear.names))
 
     def evaluate(self, carrier: CarrierState, wind_I, controls: Controls) -> tuple[AircraftState, GearState]:
         """Records at the current state without stepping (the initial step)."""
