@@ -35,7 +35,7 @@ from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, stage_at
 from skijump.models.aircraft.dynamics import P_RHO, rhs, work_size
 from skijump.models.frames import euler_to_matrix, matrix_to_quat, rot_y
-from skijump.models.gear import L_EX, L_EZ, L_GX, L_GY, L_GZ
+from skijump.models.gear import L_EX, L_EZ, L_GX, L_GY, L_GZ, L_MAIN
 from skijump.models.states import CarrierState
 
 N_CONTINUATION = 3  # thrust steps 0 -> throttle (Powell's method converges from each previous solution)
@@ -84,7 +84,8 @@ def holdback_residual(K, u, x_start, R_IS, stage, wind, u_ctl, i_leg, group, fir
     m = firsts.shape[0]
     y = holdback_state(u, x_start, R_IS, np.zeros(3), legs, i_leg, group)
     with_holdback = out.shape[0] == m + 3
-    anchors = np.full(n, x_start - (u[m + 2] if with_holdback else 0.0))
+    anchors = np.empty(n)
+    holdback_anchors(u, x_start, u[m + 2] if with_holdback else 0.0, legs, i_leg, group, anchors)
     dy = np.empty(y.shape[0])
     rhs(K, y, stage, wind, u_ctl, anchors, dy, np.empty(work_size(n)), np.empty(0))
     k = 0
@@ -94,6 +95,22 @@ def holdback_residual(K, u, x_start, R_IS, stage, wind, u_ctl, i_leg, group, fir
     out[k], out[k + 1] = dy[5], dy[11]
     for j in range(m):
         out[k + 2 + j] = dy[13 + n + firsts[j]]
+
+
+@kernel
+def holdback_anchors(u, x_start, e, legs, i_main, group, out):
+    """The restraint anchors (x_S per leg, into ``out``) at stretch e for the unknowns u: each main
+    leg's at its own axle's x_S less e (a tandem's legs each on their restraint; the legs of a pair
+    at x_start - e exactly), the other legs' at x_start - e (unused)."""
+    R_SB = rot_y(u[1])
+
+    def axle_x(i):
+        L, s = legs[i], u[2 + group[i]]
+        return R_SB[0, 0] * (L[L_GX] - s * L[L_EX]) + R_SB[0, 2] * (L[L_GZ] - s * L[L_EZ])
+
+    x0 = axle_x(i_main)
+    for i in range(legs.shape[0]):
+        out[i] = x_start - e + (axle_x(i) - x0 if legs[i, L_MAIN] != 0.0 else 0.0)
 
 
 @kernel
@@ -192,7 +209,10 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     e = u[m + 2] if with_hb else 0.0
     # place on the real carrier: attitude relative to S as trimmed, omega_BI = omega_SI
     y0 = _state(model, u, x_start, carrier0.R_IS, carrier0.omega_S, group)
-    return y0, model.anchors(x_start - e)
+    anchors = np.empty(model.n_legs)
+    holdback_anchors(np.asarray(u, dtype=float), x_start, e, model.kernel.legs, i_leg, group, anchors)
+    anchors[[i for i in range(model.n_legs) if i not in model.main_legs]] = math.nan
+    return y0, anchors
 
 
 def pitch_trim_stick(model: Aircraft, airspeed: float, alpha: float, throttle: float) -> float:
