@@ -23,7 +23,7 @@ Example::
         "stroke_m": Number("m", 0.05, 2.0, doc="full stroke S"),
         "polytropic_n": Number("-", 1.0, 1.4, default=1.1),
     })
-    cfg = GEAR.validate({"stroke_m": 0.45}, "aircraft.gear.main")
+    cfg = GEAR.validate({"stroke_m": 0.45}, "aircraft.gear.units.main")
     cfg.stroke_m  # 0.45
 """
 

@@ -33,7 +33,7 @@ from yaml.resolver import BaseResolver
 from yaml.scanner import Scanner
 
 MAX_BYTES = 64 * 1024  # scenarios are ~4 kB; the worst 64 KiB document loads in ~0.2 s (idle machine)
-MAX_DEPTH = 16  # the scenario schema needs 6 levels (aircraft.gear.main.field.{value}: list)
+MAX_DEPTH = 16  # the scenario schema needs 7 levels (aircraft.gear.units.main.field.{value}: list)
 MAX_DIGITS = 40  # an integer longer than this is no parameter (Python refuses > 4300 digits anyway)
 ECHO = 60  # at most this many characters of input quoted in an error
 _TAGS = frozenset(f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "seq", "map"))

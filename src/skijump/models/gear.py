@@ -115,10 +115,6 @@ LEGS_SPEC = Section("gear legs", {"legs": ListOf(LEG_ENTRY, min_len=1, max_len=M
                     data_file="aircraft/{aircraft}/gear.yaml")
 
 
-def _name_error(value: Any) -> bool:
-    return not isinstance(value, str) or not value.isidentifier()
-
-
 class GearSpec(Section):
     """The landing gear: ``legs`` (data file ``gear.yaml``: name, unit, role, side, optional axle x; a
     mirrored pair written once with ``side: pair``) and ``units``, the strut and tyre of each unit the
@@ -138,44 +134,58 @@ class GearSpec(Section):
         if isinstance(raw, list | tuple):  # an unset axle_x_m may be written null (a dumped scenario)
             raw = [{k: v for k, v in e.items() if v is not None} if isinstance(e, Mapping) else e for e in raw]
         entries = LEGS_SPEC.validate({} if raw is None else {"legs": raw}, path).legs
-        legs: list[Config] = []
-        paths: list[str] = []
-        for i, e in enumerate(entries):
-            p = f"{path}.legs[{i}]"
-            for key in ("name", "unit"):
-                if _name_error(e[key]):
-                    raise ConfigError(f"{p}.{key}", f"{short(repr(e[key]))} is not a name (a letter, then letters, digits, '_')")
-            names = [f"{s}_{e.name}" for s in ("right", "left")] if e.side == PAIR else [e.name]
-            for name, side in zip(names, ("right", "left") if e.side == PAIR else (e.side,), strict=True):
-                if any(leg.name == name for leg in legs):
-                    raise ConfigError(f"{p}.name", f"leg name {name!r} is given twice; every leg needs its own name")
-                legs.append(Config({**e.to_dict(), "name": name, "side": side}, p))
-                paths.append(p)
-        roles = [leg.role for leg in legs]
+        legs = _expand(entries, path)
+        roles = [leg.role for leg, _ in legs]
         if "main" not in roles or all(r == "main" for r in roles):
             raise ConfigError(f"{path}.legs", f"roles {roles}: an aircraft needs at least one main leg (holdback, "
                               "deck exit) and one other (nose or tail)")
-        units = list(dict.fromkeys(leg.unit for leg in legs))
-        over = value.get("units") or {}
-        if not isinstance(over, Mapping):
-            raise ConfigError(f"{path}.units", f"{short(repr(over))} is not a mapping of unit names to fields")
-        for key in over:
-            if key not in units:
-                raise ConfigError(f"{path}.units.{short(str(key))}", f"no leg uses this unit; units: {', '.join(units)}")
-        folder = data_name("aircraft/{aircraft}")
-        cfgs = {}
-        for u in units:
-            name = f"{folder}/gear_{u}.yaml"
-            if not data_path(name).is_file():
-                i = next(i for i, e in enumerate(entries) if e.unit == u)
-                raise ConfigError(f"{path}.legs[{i}].unit", f"{u!r}: no data file {name}; units of this aircraft: "
-                                  + ", ".join(sorted(f.stem[5:] for f in data_path(folder).glob("gear_*.yaml"))))
-            cfgs[u] = Section(LEG_SPEC.doc, LEG_FIELDS, data_file=name).validate(over.get(u), f"{path}.units.{u}")
-        for leg, p in zip(legs, paths, strict=True):
-            if leg.side == "centre" and cfgs[leg.unit].axle_y_m != 0.0:
+        units = _units(entries, value.get("units"), path)
+        for leg, p in legs:
+            if leg.side == "centre" and units[leg.unit].axle_y_m != 0.0:
                 raise ConfigError(f"{p}.side", f"leg {leg.name!r} is on the centreline but its unit's axle_y_m "
-                                  f"is {cfgs[leg.unit].axle_y_m:g} m; give side right, left or pair")
-        return Config({"legs": tuple(legs), "units": Config(cfgs, f"{path}.units")}, path)
+                                  f"is {units[leg.unit].axle_y_m:g} m; give side right, left or pair")
+        return Config({"legs": tuple(leg for leg, _ in legs), "units": Config(units, f"{path}.units")}, path)
+
+
+def _expand(entries: tuple[Config, ...], path: str) -> list[tuple[Config, str]]:
+    """(leg, path of its entry) of every leg, pairs expanded into right_<name> and left_<name>."""
+    legs: list[tuple[Config, str]] = []
+    for i, e in enumerate(entries):
+        p = f"{path}.legs[{i}]"
+        for key in ("name", "unit"):
+            if not e[key].isidentifier():
+                raise ConfigError(f"{p}.{key}", f"{short(repr(e[key]))} is not a name (a letter, then letters, digits, '_')")
+        sides = ("right", "left") if e.side == PAIR else (e.side,)
+        for side in sides:
+            name = f"{side}_{e.name}" if e.side == PAIR else e.name
+            if any(leg.name == name for leg, _ in legs):
+                raise ConfigError(f"{p}.name", f"leg name {name!r} is given twice; every leg needs its own name")
+            legs.append((Config({**e.to_dict(), "name": name, "side": side}, p), p))
+    return legs
+
+
+def _units(entries: tuple[Config, ...], over: Any, path: str) -> dict[str, Config]:
+    """The validated unit of each unit name the legs use: its data file ``gear_<unit>.yaml`` of the
+    aircraft folder, overridden by ``over[unit]`` (the scenario's ``units``)."""
+    names = list(dict.fromkeys(e.unit for e in entries))
+    over = {} if over is None else over
+    if not isinstance(over, Mapping):
+        raise ConfigError(f"{path}.units", f"{short(repr(over))} is not a mapping of unit names to fields")
+    for key in over:
+        if key not in names:
+            raise ConfigError(f"{path}.units.{short(str(key))}", f"no leg uses this unit; units: {', '.join(names)}")
+    folder = data_name("aircraft/{aircraft}")
+    out = {}
+    for u in names:
+        name = f"{folder}/gear_{u}.yaml"
+        if not data_path(name).is_file():
+            i = next(i for i, e in enumerate(entries) if e.unit == u)
+            known = sorted(f.stem.removeprefix("gear_") for f in data_path(folder).glob("gear_*.yaml"))
+            raise ConfigError(f"{path}.legs[{i}].unit", f"{u!r}: no data file {name}; units of this aircraft: "
+                              + ", ".join(known))
+        out[u] = Section(LEG_SPEC.doc, LEG_FIELDS, data_file=name).validate(over.get(u), f"{path}.units.{u}")
+    return out
+
 
 SPEC = GearSpec("landing gear: legs (gear.yaml) and their units (gear_<unit>.yaml)")
 
