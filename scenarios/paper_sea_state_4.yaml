@@ -13,6 +13,9 @@
 # ground effect on the whole lift and past the lip, nonlinear tyres, trim-stick pilot with AoA limiter): the
 # only parameter the timeline determines is the installed thrust; with 0.82 the timeline is entry 6.69 s /
 # exit 8.21 s (was 6.70 / 8.23), inside +-0.02 s, so it was not changed. Nothing else is fitted to the paper.
+# The pilot's AoA-loop gains (k_alpha, k_q: the paper gives no pilot model) are fitted to the paper's
+# C-/C+ trough difference (section 6.2, ~15 m): see their sources below; the fit cannot reach 15 m without the
+# C+ path coming within 10 m of the sea (docs/model-notes.md, 'Pilot gains').
 # Measured figures: tests/unit/test_runner.py; the revision's effects: docs/model-notes.md.
 name: paper_sea_state_4
 description: >
@@ -37,6 +40,8 @@ pilot:
   mode: aoa               # the pull: rotate to an angle of attack below the AoA limit (paper: "pilot pulling stick")
   aoa_command_deg: {value: 24.0, unit: deg, source: "a pull close to the AoA limit (2 deg margin): the exit airspeed (~51 m/s) is below the 1-g speed at CLmax, so the pilot asks for most of the lift there is", tag: EST}
   aoa_limit_deg: {value: 26.0, unit: deg, source: "Su-27 family fly-by-wire (SDU-10) AoA limiter, about 26 deg in normal mode (REC: e.g. the Pugachev Cobra accounts, flown with the limiter switched off)", tag: REC}
+  k_alpha: {value: 3.5, unit: 1/rad, source: "pilot's stick per rad of AoA error (pull and limiter); the paper gives no pilot model: fitted with k_q to the paper's C-/C+ trough difference (~15 m, section 6.2) on seeds 1-4, grid k_alpha 3-4 x k_q 0.5-2 (lag_s 0.3 kept), the largest mean difference whose C+ trough stays >= 10 m above the sea: 11.6-13.1 m (docs/model-notes.md, 'Pilot gains')", tag: EST}
+  k_q: {value: 0.5, unit: s/rad, source: "pilot's stick per rad/s of pitch rate: fitted with k_alpha (see k_alpha); was 2.0 with k_alpha 4.0 (difference 8.9-10.3 m)", tag: EST}
   pull_delay_s: 0.0       # B-/C-: pull at the ramp exit; 1.0 for B+/C+
 lso:
   policy: safest          # bow_up (state B) / bow_down (state C) for Table 1
