@@ -17,25 +17,26 @@ import yaml
 
 from skijump.models.states import PHASES
 from skijump.sim.runner import run, scenario_from_sections
+from skijump.tools.trough import first_trough
 
 SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "paper_sea_state_4.yaml"
 AIRBORNE = PHASES.index("airborne")
 MODES = [(p, d) for p in ("bow_up", "bow_down") for d in (0.0, 1.0)]  # B-, B+, C-, C+
 # end times: release (bow_up ~8.4 s, bow_down ~3.0 s, seed 1: the LSO waits for a predicted exit pitch half
-# a significant amplitude from the mean) + 8.2 s to the exit + ~9.5 s of flight, so that the late-pull
-# lowest points (~8.5-9 s after the exit) are closed by the 0.1 m hysteresis inside the run
-END = {"bow_up": 27.0, "bow_down": 21.0}
+# a significant amplitude from the mean) + 8.2 s to the exit + ~12.5 s of flight, so that the troughs
+# (~9.3-9.7 s after the exit, seeds 1-4) are closed by the 0.1 m hysteresis inside the run
+END = {"bow_up": 30.0, "bow_down": 24.0}
 DEFAULT_END = 16.0  # the safest window releases at ~6.7 s: exit at ~15 s
 
 
-def paper(policy=None, delay=None, end=16.0):
+def paper(policy=None, delay=None, end=16.0, seed=None):
     doc = yaml.safe_load(SCENARIO.read_text())
     sec = {k: doc[k] for k in ("carrier", "deck", "airwake", "aircraft", "pilot", "lso")}
     if policy is not None:
         sec["lso"] = {**sec["lso"], "policy": policy}
     if delay is not None:
         sec["pilot"] = {**sec["pilot"], "pull_delay_s": delay}
-    return scenario_from_sections(sec, seed=doc["seed"], end_time=end)
+    return scenario_from_sections(sec, seed=doc["seed"] if seed is None else seed, end_time=end)
 
 
 def _run_mode(mode):
@@ -120,6 +121,28 @@ def test_table1_early_pull_raises_lowest_point_and_peak_aoa(modes):
         # paper 6.2: the early pull lets the angle of attack grow further; 1 deg margin (integration error
         # on alpha ~1e-3 deg)
         assert peak_aoa(early) > peak_aoa(late) + math.radians(1.0)
+
+
+def _c_trough_difference(seed: int) -> float:
+    """C- trough height minus C+ trough height (first local minima of the c.m. height after the exit), m."""
+    troughs = []
+    for delay in (0.0, 1.0):
+        # the LSO's release time depends on the seed; the run ends 15 s after the exit (sim.after_exit_s)
+        r = run(paper("bow_down", delay, 90.0, seed=seed))
+        troughs.append(first_trough(r.t, r.histories["height"], r.event("ramp_exit").t)[1])
+    return troughs[0] - troughs[1]
+
+
+def test_early_pull_raises_the_state_c_trough_10_to_20_m():
+    """Paper 6.2: in state C the early pull raises the trajectory "about 15 m at the lowest point"; the
+    band asked of the model is 10-20 m (the paper's figure is read from its Fig. 14, no tolerance given).
+    Seeds 1-4 (the sea and the LSO's release differ): the pilot's gains were fitted to this on these
+    seeds (scenarios/paper_sea_state_4.yaml), 11.6-13.1 m, so the test guards the fit against model
+    changes; a trough must exist in both runs (NaN fails the band)."""
+    with ProcessPoolExecutor(2) as pool:
+        diffs = list(pool.map(_c_trough_difference, (1, 2, 3, 4)))
+    for d in diffs:
+        assert 10.0 <= d <= 20.0, diffs
 
 
 def test_deterministic_bit_for_bit(modes):
