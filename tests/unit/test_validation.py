@@ -14,7 +14,7 @@ from skijump.sim.runner import run
 from skijump.sim.scenario import load_scenario
 from skijump.sim.steppers import build_deck
 from skijump.tools.analysis import summary_from_result
-from skijump.tools.sensitivity import CASES_FILE, agreement, load_cases, sensitivity_table
+from skijump.tools.sensitivity import CASES_FILE, agreement, judged, load_cases, sensitivity_table
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = yaml.safe_load((ROOT / "src" / "skijump" / "data" / "validation" / "ski_jump_trials.yaml").read_text())
@@ -72,6 +72,15 @@ def test_sensitivity_agreement_and_table():
     assert agreement(-3.0, -1, "trough_height_sea_m") == "yes"
     assert agreement(math.nan, -1, "trough_height_sea_m") == "—"
     assert agreement(2.0, 0, "max_aoa_deg") == "—"
+    # a trough missing from the case: climbed throughout (a rise), ended at the sea (a fall), or still falling
+    base_row = {"trough_height_sea_m": 20.0}
+    climbs = {"trough_height_sea_m": math.nan, "sink_below_exit_m": 0.0, "end_reason": "after exit"}
+    sea = {"trough_height_sea_m": math.nan, "sink_below_exit_m": 21.0, "end_reason": "sea"}
+    falls = {"trough_height_sea_m": math.nan, "sink_below_exit_m": 5.0, "end_reason": "after exit"}
+    assert judged(base_row, climbs, "trough_height_sea_m", 1) == ("none (climbs)", "up", "yes")
+    assert judged(base_row, sea, "trough_height_sea_m", -1) == ("sea", "down", "yes")
+    assert judged(base_row, sea, "trough_height_sea_m", 1)[2] == "NO"
+    assert judged(base_row, falls, "trough_height_sea_m", -1) == ("none (falls)", "—", "—")
     doc = load_cases(CASES_FILE)
     base = {m: 10.0 for m in doc["metrics"]}
     rows = [{m: 10.0 + (i + 1) * (j + 1) for j, m in enumerate(doc["metrics"])} for i in range(len(doc["cases"]))]

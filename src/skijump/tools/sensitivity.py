@@ -6,7 +6,8 @@ summary column of :mod:`skijump.tools.analysis`). The tool runs the base and eve
 and writes a Markdown table (default ``docs/sensitivity.md``): per case and metric the measured change
 from the base, the expected sign, and whether they agree (``yes`` / ``NO``; ``—`` where no direction
 is expected or a value is missing). A case without a trough whose path never sank below its exit
-height has climbed throughout: a trough raised out of existence, shown as "none (climbs)". A change smaller than
+height has climbed throughout: a trough raised out of existence, shown as "none (climbs)"; one whose run
+ended with a wheel at the sea (summary ``end_reason`` "sea") sank below any trough: "sea". A change smaller than
 the metric's resolution (:data:`RESOLUTION`) counts as no change.
 """
 
@@ -80,9 +81,12 @@ def run_case(base: Path, sets: list[tuple[str, Any]], end_time_s: float | None =
 def judged(base_row: dict[str, Any], row: dict[str, Any], metric: str, expect: int) -> tuple[str, str, str]:
     """(case value, measured change, agreement) as the table shows them. A run without a trough
     (NaN) whose c.m. never sank below its exit height climbed throughout: shown as "none (climbs)",
-    a rise of the trough (it agrees with +); otherwise "none" (still falling at the end)."""
+    a rise of the trough (it agrees with +); one that ended at the sea: "sea", a fall of the trough (it
+    agrees with -); otherwise "none (falls)" (still falling at the end)."""
     b, v = float(base_row[metric]), float(row[metric])
     if metric == "trough_height_sea_m" and not math.isfinite(v) and math.isfinite(b):
+        if row.get("end_reason") == "sea":
+            return "sea", "down", "—" if expect == 0 else ("yes" if expect < 0 else "NO")
         if float(row.get("sink_below_exit_m", math.nan)) == 0.0:
             return "none (climbs)", "up", "—" if expect == 0 else ("yes" if expect > 0 else "NO")
         return "none (falls)", "—", "—"
@@ -116,8 +120,8 @@ regenerate it after any change to the physics. Base: `{doc['base']}` (its seed),
 each case changes one parameter of it (`--set`), the rest identical. The measured change is case -
 base; "expected" is the sign physics gives (reasons below); "agrees" compares the two (a change
 within 0.01 of the unit counts as none). A trough "none (climbs)": the c.m. never sank below its
-exit height and climbed to the end (no dip at all);
-"none (falls)": still falling at the end of the run.
+exit height and climbed to the end (no dip at all); "sea": the run ended with a wheel at the sea
+(below any trough); "none (falls)": still falling at the end of the run.
 {sum(a == 'yes' for a in agrees)} of {sum(a != '—' for a in agrees)} judged entries agree.
 
 {sensitivity_table(doc, base_row, rows)}
