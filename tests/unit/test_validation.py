@@ -62,6 +62,34 @@ def test_ramp_load_increment_follows_the_arc_kinematics(paper_run):
     assert spec["ratio_low"]["value"] <= ratio <= spec["ratio_high"]["value"]
 
 
+def _min_run(sc_path: Path, angle_deg: float, mass_kg: float, lo: float, hi: float, tol: float) -> float:
+    """Shortest named-position run (m) on a ramp of ``angle_deg`` from which no wheel reaches the sea,
+    by bisection between ``lo`` (fails) and ``hi`` (succeeds) to ``tol``."""
+
+    def flies(run_m: float) -> bool:
+        sc = load_scenario(sc_path, [("deck.exit_angle_deg", angle_deg), ("deck.positions.paper", run_m),
+                                     ("aircraft.mass_kg", mass_kg)])
+        return summary_from_result(run(sc), sc)["end_reason"] == "after exit"
+
+    assert flies(hi) and not flies(lo)
+    while hi - lo > tol:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if flies(mid) else (mid, hi)
+    return hi
+
+
+def test_ski_jump_shortens_the_run_as_the_f18_land_trials_report():
+    """The shortest run on the 9 deg ramp over that on a flat deck (data file: criterion, tolerance band
+    and why). Bisection to 2 m: on runs of ~80 and ~200 m the ratio's error is below 2/80 x 0.4 + 2/200
+    ~ 0.02, inside the band's width."""
+    spec = DATA["run_shortening"]
+    path = ROOT / spec["scenario"]
+    m = spec["mass_kg"]["value"]
+    ramp = _min_run(path, spec["exit_angle_deg"]["value"], m, 60.0, 300.0, 2.0)
+    flat = _min_run(path, spec["flat_angle_deg"]["value"], m, 60.0, 300.0, 2.0)
+    assert spec["ratio_low"]["value"] <= ramp / flat <= spec["ratio_high"]["value"], (ramp, flat)
+
+
 def test_sensitivity_agreement_and_table():
     """Signs: a change beyond the resolution agrees when its sign is the expected one; a change
     within it (or a NaN, or no expectation) is judged accordingly; the table has one line per
