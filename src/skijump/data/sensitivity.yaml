@@ -63,3 +63,8 @@ cases:
     change: pull to 24 deg AoA -> 20 deg
     expect: {exit_speed_deck_mps: 0, exit_airspeed_mps: 0, max_aoa_deg: -1, trough_height_sea_m: -1}
     why: a smaller pull rotates less - less AoA, less lift increment, a lower path
+  - factor: pilot
+    set: {pilot.k_alpha: 4.0}
+    change: AoA-loop gain k_alpha 3.5 -> 4.0 per rad (the fitted gain, docs/model-notes.md)
+    expect: {exit_speed_deck_mps: 0, exit_airspeed_mps: 0, max_aoa_deg: 1, trough_height_sea_m: 1}
+    why: a firmer pull (more stick per degree short of the target) rotates further, to more AoA and lift, while the aircraft is still slow
