@@ -12,10 +12,11 @@
 # Refit after the physics-fidelity revision (stall-break lift, flap increment against AoA, near-neutral pitch,
 # ground effect on the whole lift and past the lip, nonlinear tyres, trim-stick pilot with AoA limiter): the
 # only parameter the timeline determines is the installed thrust; with 0.82 the timeline is entry 6.69 s /
-# exit 8.21 s (was 6.70 / 8.23), inside +-0.02 s, so it was not changed. Nothing else is fitted to the paper.
-# The pilot's AoA-loop gains (k_alpha, k_q: the paper gives no pilot model) are fitted to the paper's
-# C-/C+ trough difference (section 6.2, ~15 m): see their sources below; the fit cannot reach 15 m without the
-# C+ path coming within 10 m of the sea (docs/model-notes.md, 'Pilot gains').
+# exit 8.21 s (was 6.70 / 8.23), inside +-0.02 s, so it was not changed. The only other values fitted to the
+# paper are the pilot's AoA-loop gains (k_alpha, k_q: the paper gives no pilot model), to its C-/C+ trough
+# difference (section 6.2, ~15 m), 11.6-13.1 m on seeds 1-4 (see their sources below); 15 m is not reached
+# without the C+ path coming within 10 m of the sea (docs/model-notes.md, 'Pilot gains'). They act after the
+# exit only: the timeline is untouched (entry 6.63-6.68 s, exit 8.15-8.20 s on seeds 1-4).
 # Measured figures: tests/unit/test_runner.py; the revision's effects: docs/model-notes.md.
 name: paper_sea_state_4
 description: >
