@@ -61,7 +61,6 @@ class ClockNode(Node):
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._t_created = time.monotonic()
         self._t_start: float | None = None  # wall time of tick 0 (paced: where tick 0 was due on the schedule)
-        self._t_tick = 0.0  # wall time the current tick went out
         self._pace_timer: Any = None
         self._last_progress = 0.0
         self.signer = Signer(key_from_env(), new_run_id())
@@ -198,30 +197,42 @@ class ClockNode(Node):
         if why is not None:
             self._foreign(topics.ACK, why)
             return
-        if msg.end_run and int(msg.step) == self.core.step:
-            self.core.end_after_current()
-        if self.core.ack(msg.participant, int(msg.step)):
-            self._advance()
+        self.core.ack(msg.participant, int(msg.step), time.monotonic(), bool(msg.end_run))
+        self._advance()
 
     def _advance(self) -> None:
-        """Publish the next tick if the protocol, pause state and pacing allow it now."""
-        if self.done or self._probing or not self.core.all_registered:
+        """Publish the next grant if the protocol, pause state and pacing allow one now."""
+        core = self.core
+        if self.done or self._probing or not core.all_registered:
             return
-        if self.core.finished:
+        if core.finished:
             self._finish()
             return
-        if not self.core.may_advance():
-            if self.core.paused and self.state != ClockStatus.STATE_PAUSED:
+        if core.needs_final_grant():  # the run ends early, below a grant already sent
+            self._publish_grant(core.final_step)
+            return
+        upto = core.grantable()
+        if upto <= core.step:
+            if core.paused and self.state != ClockStatus.STATE_PAUSED:
                 self.state = ClockStatus.STATE_PAUSED
                 self._publish_status()
             return
-        if self.pacer is not None and self.pacer.start is not None:
-            wait = self.pacer.due(self.core.step + 1) - time.monotonic()
-            if wait > 0:
+        now = time.monotonic()
+        if self.pacer is not None and core.step >= 0:
+            if self.pacer.start is None:
+                # the schedule starts once every participant has done step 0, whose first
+                # computation loads its compiled kernels and first messages complete the matching
+                # of its readers (up to a second on a loaded machine): a paced run does not start behind
+                self.pacer.begin(core.step + 1, now)
+                self._t_start = self.pacer.due(0)
+            due = self.pacer.due_through(now)
+            if due <= core.step:  # the next tick is not due yet
                 if self._pace_timer is None:
+                    wait = max(self.pacer.due(core.step + 1) - now, 0.0)
                     self._pace_timer = self.create_timer(wait, self._on_pace, clock=self._steady)
                 return
-        self._publish_tick()
+            upto = min(upto, due)
+        self._publish_grant(upto)
 
     def _on_pace(self) -> None:
         if self._pace_timer is not None:
@@ -229,31 +240,24 @@ class ClockNode(Node):
             self._pace_timer = None
         self._advance()
 
-    def _publish_tick(self) -> None:
-        step = self.core.next_tick()
+    def _publish_grant(self, upto: int) -> None:
         now = time.monotonic()
+        step, final = self.core.grant(upto, now)
         if step == 0:
             self._t_start = now
             self.get_logger().info("all participants registered; starting")
-        elif step == 1 and self.pacer is not None:
-            # the schedule starts once every participant has done step 0, whose first computation
-            # loads its compiled kernels and first messages complete the matching of its readers
-            # (up to a second on a loaded machine): a paced run does not start behind
-            self.pacer.begin(1, now)
-            self._t_start = self.pacer.due(0)
-        self._t_tick = now
         self.state = ClockStatus.STATE_RUNNING
         stamp = time_msg(self.core.time_ns(step))
-        if self._clock_pub.get_subscription_count():  # the participants take sim time from the ticks
+        if self._clock_pub.get_subscription_count():  # the participants take sim time from their steps
             self._clock_pub.publish(ClockMsg(clock=stamp))
         tick = self._tick
-        tick.step, tick.time, tick.final = step, stamp, step == self.core.final_step
+        tick.step, tick.time, tick.final = step, stamp, final
         self._tick_pub.publish(tick)
 
     def _finish(self) -> None:
         self.state = ClockStatus.STATE_FINISHED
         wall = time.monotonic() - (self._t_start or time.monotonic())
-        self.message = f"run complete: {self.core.step} steps, sim {self._sim_s(self.core.step):.3f} s, wall {wall:.3f} s"
+        self.message = f"run complete: {self.core.final_step} steps, sim {self._sim_s(self.core.final_step):.3f} s, wall {wall:.3f} s"
         if self.foreign.count:
             self.message += f", {self.foreign.count} foreign message(s) dropped"
         self._publish_status()
@@ -266,14 +270,16 @@ class ClockNode(Node):
         """``", behind schedule by ..."`` when a paced run's next tick is overdue, else ``""``."""
         if self.pacer is None or self.pacer.start is None or self.core.paused:
             return ""
-        late = self.pacer.steps_behind(self.core.step + 1, now)  # 1: the next tick is due (timer latency)
-        return f", behind schedule by {self.pacer.lag(self.core.step + 1, now):.3f} s ({late} steps)" if late > 1 else ""
+        step = self.core.done_step + 1  # the next step every participant is to do
+        late = self.pacer.steps_behind(step, now)  # 1: the next step is due (timer and step latency)
+        return f", behind schedule by {self.pacer.lag(step, now):.3f} s ({late} steps)" if late > 1 else ""
 
     def _rtf(self) -> float:
-        if self._t_start is None or self.core.step < 0:
+        """Sim time every participant has done over the wall time since the start."""
+        if self._t_start is None or self.core.done_step < 0:
             return 0.0
         wall = time.monotonic() - self._t_start
-        return self._sim_s(self.core.step) / wall if wall > 0 else 0.0
+        return self._sim_s(self.core.done_step) / wall if wall > 0 else 0.0
 
     def _fail(self, message: str) -> None:
         self.state = ClockStatus.STATE_FAILED
@@ -307,22 +313,23 @@ class ClockNode(Node):
             return
         # step 0 is part of the start-up (each node loads its compiled code first): it has the
         # discovery timeout; every later step the participant timeout
-        limit = self.cfg.discovery_timeout_s if self.core.step == 0 else self.cfg.timeout_s
-        if self.core.step >= 0 and not self.core.step_complete and now - self._t_tick > limit:
-            pending = ", ".join(self.core.pending())
-            self._fail(
-                f"participant(s) {pending} did not acknowledge step {self.core.step} "
-                f"(t = {self._sim_s(self.core.step):.3f} s) within {limit:g} s"
-            )
+        core = self.core
+        limit = self.cfg.discovery_timeout_s if core.done_step < 0 else self.cfg.timeout_s
+        late = core.overdue(now, limit) if core.step >= 0 else []
+        if late:
+            target = min(core.step, core.final_step)
+            self._fail(f"participant(s) {', '.join(late)} did not acknowledge step {target} "
+                       f"(t = {self._sim_s(target):.3f} s) within {limit:g} s")  # fmt: skip
             return
         if now - self._last_progress >= self.cfg.progress_period_s and self._t_start is not None:
             self._last_progress = now
-            total = self._sim_s(self.core.final_step)
-            if self.core.step == 0 and not self.core.step_complete:  # no rate to speak of yet
-                state = f"starting: the first step (loading compiled code) of {', '.join(self.core.pending())}"
+            total = self._sim_s(core.final_step)
+            done = max(core.done_step, 0)
+            if core.done_step < 0:  # no rate to speak of yet
+                state = f"starting: the first step (loading compiled code) of {', '.join(core.pending())}"
             else:
                 state = f"real-time factor {self._rtf():.2f}{self._behind(now)}"
-            print(f"progress: t = {self._sim_s(self.core.step):.2f} / {total:.2f} s, step {self.core.step}/{self.core.final_step}, "
+            print(f"progress: t = {self._sim_s(done):.2f} / {total:.2f} s, step {done}/{core.final_step}, "
                   f"{state}", flush=True)  # fmt: skip
             self._publish_status()
 

@@ -29,10 +29,10 @@ from skijump_interfaces.srv import Register
 from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
-from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages
+from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages, time_msg
 from skijump.params import Config
 from skijump.record.steptable import STREAM, Stage, message_class, stage
-from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, dt_to_ns, step_count
+from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, ack_due, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
 
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
@@ -57,10 +57,11 @@ class LockstepNode(Node):
         self.failure: str | None = None  # why the run failed, as this node learned it (see fail)
         self.end_requested = False  # set in on_step to make the next tick the final one
         self.compute_s = 0.0  # wall time spent in on_step (the model's share of the run)
-        self.gate = StepGate()
         self.foreign = Foreign()
         self._dt_ns = dt_to_ns(scenario.sim.dt_s)
         self._final_step = step_count(scenario.sim.end_time_s, self._dt_ns)
+        self.gate = StepGate(self._final_step)
+        self._acked = -1  # the last step acknowledged
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
         self._last_heard = time.monotonic()
@@ -236,17 +237,14 @@ class LockstepNode(Node):
                                f"(start-up included), peak RSS {rss_mb:.0f} MB ({reason})")  # fmt: skip
 
     def tick_problem(self, msg: Tick) -> str | None:
-        """Why a tick cannot be this run's next tick (None if it can be)."""
+        """Why a tick (a grant) cannot be this run's (None if it can be)."""
         problem = self.signer.problem(topics.TICK, msg)
         if problem is not None:
             return problem
         step, time_ns = int(msg.step), msg.time.sec * NS_PER_S + msg.time.nanosec
-        held = self.gate.tick
-        if step > self.gate.last_step + 1 or time_ns != step * self._dt_ns or step > self._final_step or (
-            held is not None and held[0] == step and held[1:] != (time_ns, bool(msg.final))
-        ):
-            return f"tick {step} at {time_ns} ns is not this run's next (step {self.gate.last_step + 1}, t = k * {self._dt_ns} ns)"
-        return None
+        if time_ns != step * self._dt_ns:
+            return f"tick {step} at {time_ns} ns is not this run's (t = k * {self._dt_ns} ns)"
+        return self.gate.grant_problem(step, bool(msg.final))
 
     def _on_tick(self, msg: Tick) -> None:
         if not self.until_registered(lambda: self._on_tick(msg)):
@@ -256,23 +254,37 @@ class LockstepNode(Node):
             self.drop_foreign(topics.TICK, why)
             return
         self._last_heard = time.monotonic()
-        self._sim_time.clock_callback(ClockMsg(clock=msg.time))
-        if self.gate.on_tick(int(msg.step), msg.time.sec * NS_PER_S + msg.time.nanosec, bool(msg.final)):
+        if self.gate.on_grant(int(msg.step), bool(msg.final)):
             self._run_ready()
 
     def _run_ready(self) -> None:
-        while self.gate.ready():
-            (step, time_ns, final), inputs = self.gate.take()
+        gate = self.gate
+        while not self.done and gate.ready():
+            (step, final), inputs = gate.take()
+            time_ns = step * self._dt_ns
+            self._sim_time.clock_callback(ClockMsg(clock=time_msg(time_ns)))
             t0 = time.perf_counter()
             self.on_step(step, time_ns, inputs, final)
             self.compute_s += time.perf_counter() - t0
             if self.failure is not None:
                 return  # the step failed (fail was called): it is not acknowledged
-            self._ack.publish(StepAck(participant=self.participant, step=step, end_run=self.end_requested))
-            if final:
-                # the process exits next: make sure the clock has the last acknowledgement first
-                self._ack.wait_for_all_acked(Duration(seconds=self.scenario.clock.timeout_s))
-                self.done = True
+            end_run = self.end_requested and not final and not gate.final_known
+            if end_run:
+                gate.end_at(step + 1)  # this node knows at once; the clock tells the others
+            if ack_due(step, gate.granted, final, end_run):
+                self._acknowledge(step, end_run)
+        if gate.finished and not self.done:
+            # the final step is done, or was passed before the final grant lowered it (an early
+            # end: a node that works ahead, or one whose step was not final until it was told)
+            if self._acked < gate.final_step:
+                self._acknowledge(gate.final_step, False)
+            # the process exits next: make sure the clock has the last acknowledgement first
+            self._ack.wait_for_all_acked(Duration(seconds=self.scenario.clock.timeout_s))
+            self.done = True
+
+    def _acknowledge(self, step: int, end_run: bool) -> None:
+        self._ack.publish(StepAck(participant=self.participant, step=step, end_run=end_run))
+        self._acked = step
 
     def _on_status(self, msg: ClockStatus) -> None:
         if not self._registered:

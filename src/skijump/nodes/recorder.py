@@ -32,8 +32,9 @@ from rosgraph_msgs.msg import Clock
 from skijump_interfaces.msg import Tick
 
 from skijump.errors import ConfigError
+from skijump.models.states import EVENT_KINDS
 from skijump.nodes import topics
-from skijump.nodes.convert import aircraft_from_msg, carrier_from_msg
+from skijump.nodes.convert import aircraft_from_msg, carrier_from_msg, time_msg
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.nodes.standard_msgs import SceneStream
@@ -43,6 +44,11 @@ from skijump.record.live import LIVE_ENV, LiveView
 from skijump.record.steptable import AT_FINAL, DERIVED, PRODUCER, STREAMS, message_class
 from skijump.sim.lockstep import NS_PER_S
 from skijump.sim.scenario import scenario_text
+
+# the kind of the aircraft's last event of a run: the step that carries it is the run's final one
+# (the recorder knows it from the data, before the clock's final grant can tell it)
+END_EVENT = "end"
+assert END_EVENT in EVENT_KINDS
 
 # steps between chunk flushes: at 10 ms steps 0.1 s of sim time (~20 kB), per-chunk overhead ~2 %
 FLUSH_STEPS = 10
@@ -72,7 +78,6 @@ class RecorderNode(LockstepNode):
         # a stream of any number of messages per step ("many": the events) is held apart, by step,
         # until the first stream of its stage (the aircraft state) announces how many there are
         self.many: dict[str, dict[int, list[Any]]] = {s.name: {} for s in STREAMS if s.many}
-        self.ticks: dict[int, Tick] = {}
         for s in STREAMS:
             if not s.many:
                 self.gate.declare(s.name, 0, s.name in AT_FINAL)
@@ -102,27 +107,24 @@ class RecorderNode(LockstepNode):
                     self._run_ready()
             elif self.gate.last_step < int(msg.step) <= self._final_step:
                 held.setdefault(int(msg.step), []).append(msg)
+                if getattr(msg, "kind", None) == END_EVENT:  # the aircraft's last step: the run's final
+                    self.gate.end_at(int(msg.step))
                 self._run_ready()
             else:
                 self.drop_foreign(topic, f"a message for step {msg.step}, which is past or beyond the run")
 
         self.create_subscription(message_class(msgtype), topic, on_raw, qos, raw=True)
 
-    def _on_tick(self, msg: Tick) -> None:
-        if self._registered and self.tick_problem(msg) is None:
-            self.ticks.setdefault(int(msg.step), msg)  # kept to be recorded with its step
-        super()._on_tick(msg)
-
     def _announced(self, name: str, step: int) -> Any:
         """The message announcing how many messages of the many-stream ``name`` step ``step`` has."""
         return self.gate.held[PRODUCER[name].outputs[0].name].get(step)
 
-    def _many_held(self, step: int, final: bool) -> bool:
+    def _many_held(self, step: int) -> bool:
         for name, held in self.many.items():
             head = self._announced(name, step)
             if head is None or len(held.get(step, ())) < head.event_count:
                 return False
-        return step in self.ticks
+        return True
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         try:
@@ -143,10 +145,9 @@ class RecorderNode(LockstepNode):
 
     def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         write = self._write
-        tick = self.ticks.pop(step)
-        tick.run_id = tick.auth = ""  # verified on receipt; recorded without them
-        # /clock of step k is the tick's time, as the clock published it (rebuilt from the tick, so
-        # the recorder need not hold /clock, which the clock may publish to nobody else)
+        # the tick of step k as the in-process run records it (the clock's grants cover several
+        # steps and carry the run id and tag), and /clock of step k, its time
+        tick = Tick(step=step, time=time_msg(time_ns), dt=self.scenario.sim.dt_s, final=final)
         self._write_cdr(topics.CLOCK, time_ns, serialize_message(Clock(clock=tick.time)))
         self._write_cdr(topics.TICK, time_ns, serialize_message(tick))
         for s in STREAMS:

@@ -4,18 +4,25 @@ Protocol (carried over ROS 2 by ``skijump.nodes.clock`` and ``skijump.nodes.part
 
 1. Every participant registers by name before the first tick; the clock knows the expected names
    from the scenario and starts only when all of them have registered.
-2. The clock publishes tick k (sim time t_k = k * dt, exact in integer nanoseconds) on a reliable,
-   transient-local topic, and ``/clock`` for ``use_sim_time``.
-3. A participant computes step k once it holds tick k and every input it declared for step k, then
-   publishes its outputs and acknowledges k.
-4. The clock publishes tick k+1 only when every registered participant has acknowledged k (and, when
-   paced, not before the wall time t_{k+1} / rate after the start). Tick N (t_N = end time) is final:
-   participants flush and exit after acknowledging it.
-5. A participant that does not acknowledge within the timeout ends the run with an error naming it.
-
-Ticks arrive exactly once and in order by construction of the protocol (one outstanding tick at a
-time); :class:`StepGate` still refuses duplicates and gaps so that a broken transport is an error,
-not silent corruption.
+2. The clock publishes *grants* on a reliable, transient-local topic (message type ``Tick``): tick
+   g allows every step up to g (sim time t_k = k * dt, exact in integer nanoseconds). Grants are
+   cumulative: a later one supersedes an earlier one, so none needs to arrive individually.
+3. A participant computes step k once it holds a grant of at least k and every input it declared
+   for step k (each message carries its step): the data dependencies of the step table alone order
+   the computation, so within a grant a node steps as soon as its inputs are there, and the results
+   are the same whatever the grant. It acknowledges (cumulatively: "every step up to k done") its
+   first step, every ``ACK_EVERY``-th step, the step at its grant, its final step and a step after
+   which it asks to end the run.
+4. The clock grants up to ``GRANT_WINDOW`` steps beyond the step every participant has
+   acknowledged, tick 0 alone first (every node's first step loads its compiled code); paced at
+   ``rate`` x real time, only the ticks that are due (:class:`Pacer`); paused, none (``step N``: N
+   more). Step N (t_N = end time) is final, its grant says so: participants flush and exit after
+   acknowledging it.
+5. A participant may ask, in the acknowledgement of step k, to end the run: step k+1 becomes final,
+   and the clock grants it as final (lowering a grant already sent: a participant that has passed
+   it has nothing left to do, as the final step runs only the carrier, which works ahead anyway).
+6. A participant that has not acknowledged the grant and has been silent for the timeout ends the
+   run with an error naming it.
 """
 
 from __future__ import annotations
@@ -43,16 +50,30 @@ def step_count(end_time_s: float, dt_ns: int) -> int:
     return -(-end_ns // dt_ns)
 
 
+# steps the clock grants beyond the step every participant has done: how far the fastest may run
+# ahead of the slowest (each held input waits at most this long; the data topics keep 64 samples)
+GRANT_WINDOW = 32
+# a participant acknowledges every ACK_EVERY-th step (and its first, final and granted steps): the
+# clock's grants then advance by about this much each, one grant and a few acknowledgements every
+# ACK_EVERY steps instead of a tick to and an acknowledgement from every participant each step
+ACK_EVERY = 8
+
+
 @dataclass
 class ClockCore:
-    """Bookkeeping of the lockstep clock: registrations, acknowledgements, pause and step budget."""
+    """Bookkeeping of the lockstep clock: registrations, grants, acknowledgements, pause and step
+    budget. Wall times (``now``, s, monotonic) are passed in, for the timeout."""
 
     expected: tuple[str, ...]
     dt_ns: int
     final_step: int
+    window: int = GRANT_WINDOW
     registered: set[str] = field(default_factory=set)
-    step: int = -1  # last tick published
-    acked: set[str] = field(default_factory=set)
+    step: int = -1  # highest step granted
+    acked: dict[str, int] = field(default_factory=dict)  # participant -> every step up to it done
+    heard: dict[str, float] = field(default_factory=dict)  # participant -> wall time of its last acknowledgement
+    granted_at: float = 0.0  # wall time of the last grant
+    final_sent: bool = False  # the final step was granted, as final
     paused: bool = False
     budget: int | None = None  # steps still allowed while paused by step-N
 
@@ -64,6 +85,7 @@ class ClockCore:
         if name not in self.expected:
             return False, f"{name!r} is not a participant of this scenario (expected: {', '.join(self.expected)})"
         self.registered.add(name)
+        self.acked[name] = -1
         return True, "registered"
 
     @property
@@ -73,53 +95,67 @@ class ClockCore:
     def missing(self) -> list[str]:
         return sorted(set(self.expected) - self.registered)
 
+    @property
+    def done_step(self) -> int:
+        """The step every participant has done (-1: not step 0 yet)."""
+        return min(self.acked.values(), default=-1)
+
     def pending(self) -> list[str]:
-        """Participants that have not acknowledged the current tick."""
-        return sorted(self.registered - self.acked)
+        """Participants that have not acknowledged the latest grant."""
+        target = min(self.step, self.final_step)
+        return sorted(n for n in self.registered if self.acked[n] < target)
+
+    def overdue(self, now: float, limit: float) -> list[str]:
+        """Pending participants silent for more than ``limit`` s since the later of the last grant
+        and their last acknowledgement."""
+        return [n for n in self.pending() if now - max(self.granted_at, self.heard.get(n, 0.0)) > limit]
 
     def time_ns(self, step: int) -> int:
         return step * self.dt_ns
 
-    def next_tick(self) -> int:
-        """Mark the next tick as published and return its step index."""
-        if self.step >= self.final_step:
-            raise LockstepError("the final tick was already published")
-        self.step += 1
-        self.acked = set()
-        if self.budget is not None:
-            self.budget -= 1
-        return self.step
+    def grantable(self) -> int:
+        """The highest step that may be granted now, pacing aside (``step`` when none more may)."""
+        if not self.all_registered or self.finished:
+            return self.step
+        if self.step < 0:
+            return 0
+        done = self.done_step
+        upto = min(self.final_step, done + self.window if done >= 0 else 0)
+        if self.paused:
+            upto = min(upto, self.step + (self.budget or 0))
+        return max(upto, self.step)
 
-    def ack(self, name: str, step: int) -> bool:
-        """Record an acknowledgement; True when the current step is complete."""
+    def needs_final_grant(self) -> bool:
+        """The final step was lowered to or below a grant already sent (an early end)."""
+        return not self.final_sent and self.step >= self.final_step
+
+    def grant(self, upto: int, now: float) -> tuple[int, bool]:
+        """Grant every step up to ``upto``; the (step, final) the grant message says."""
+        if self.finished or upto > self.final_step or (upto <= self.step and not self.needs_final_grant()):
+            raise LockstepError(f"step {upto} cannot be granted now (granted {self.step}, final {self.final_step})")
+        if self.budget is not None and upto > self.step:
+            self.budget -= upto - self.step
+        self.step = max(self.step, upto)
+        self.granted_at = now
+        final = upto == self.final_step
+        self.final_sent = self.final_sent or final
+        return upto, final
+
+    def ack(self, name: str, step: int, now: float, end_run: bool = False) -> None:
+        """Record that ``name`` has done every step up to ``step`` (and, with ``end_run``, asks
+        that step + 1 be the final one)."""
         if name not in self.registered:
             raise LockstepError(f"acknowledgement from unregistered participant {name!r}")
-        if step != self.step:
-            if step < self.step:
-                return False  # a late duplicate of an earlier step: ignore
+        if step > self.step:
             raise LockstepError(f"{name!r} acknowledged step {step} before tick {step} was sent (now {self.step})")
-        self.acked.add(name)
-        return self.step_complete
-
-    @property
-    def step_complete(self) -> bool:
-        return self.step >= 0 and self.acked >= self.registered
+        self.heard[name] = now
+        if end_run and step + 1 < self.final_step:
+            self.final_step = step + 1
+        self.acked[name] = max(self.acked[name], step)
 
     @property
     def finished(self) -> bool:
-        return self.step == self.final_step and self.step_complete
-
-    def may_advance(self) -> bool:
-        """Whether the next tick may go out now (ignoring pacing)."""
-        if self.finished or (self.step >= 0 and not self.step_complete):
-            return False
-        if self.paused:
-            return self.budget is not None and self.budget > 0
-        return True
-
-    def end_after_current(self) -> None:
-        """Make the next tick the final one (a participant asked to end the run early)."""
-        self.final_step = min(self.final_step, self.step + 1)
+        return self.final_sent and self.done_step >= self.final_step
 
     def pause(self) -> None:
         self.paused = True
@@ -130,7 +166,7 @@ class ClockCore:
         self.budget = None
 
     def step_n(self, n: int) -> None:
-        """While paused, allow n more ticks, then stay paused."""
+        """While paused, allow n more steps to be granted, then stay paused."""
         self.paused = True
         self.budget = n
 
@@ -159,6 +195,13 @@ class Pacer:
             raise LockstepError("the paced schedule has not started")
         return self.start + (step - self.origin) * self.dt_ns / (self.rate * NS_PER_S)
 
+    def due_through(self, now: float) -> int:
+        """The highest step whose deadline is at or before ``now``."""
+        if self.start is None:
+            raise LockstepError("the paced schedule has not started")
+        # 1e-9 of a step: a timer that fires at a deadline must find that step due despite rounding
+        return self.origin + int((now - self.start) * self.rate * NS_PER_S / self.dt_ns + 1e-9)
+
     def lag(self, step: int, now: float) -> float:
         """How late tick ``step`` is at ``now``, s (0 while it is not yet due)."""
         return max(0.0, now - self.due(step))
@@ -169,35 +212,63 @@ class Pacer:
         return 0 if late <= 0 else 1 + int(late * self.rate * NS_PER_S // self.dt_ns)
 
 
+def ack_due(step: int, granted: int, final: bool, end_run: bool) -> bool:
+    """Whether a participant acknowledges the step it has just done (see the protocol, 3.)."""
+    return step == 0 or final or end_run or step >= granted or step % ACK_EVERY == ACK_EVERY - 1
+
+
 @dataclass
 class StepGate:
-    """A participant's view: releases step k when tick k and every declared input for k are held.
+    """A participant's view: releases step k when it is granted and every declared input for k is held.
 
     Inputs are identified by name; each message carries the step it belongs to (its ``step``
     field). ``lag`` lets an input for step k be the message of step k - lag; an input is awaited
-    at the final tick only if declared ``on_final``. ``extra(step, final)`` may add a condition
-    (e.g. a number of messages announced by another input).
+    at the final step only if declared ``on_final``. ``extra(step)`` may add a condition, checked
+    before the inputs (e.g. a number of messages announced by another input, which may also tell
+    that the step is final: :meth:`end_at`).
     """
 
+    final_step: int
     inputs: dict[str, tuple[int, bool]] = field(default_factory=dict)  # name -> (lag, on_final)
     last_step: int = -1
-    tick: tuple[int, int, bool] | None = None  # (step, time_ns, final)
+    granted: int = -1
     held: dict[str, dict[int, Any]] = field(default_factory=dict)
-    extra: Callable[[int, bool], bool] | None = None
+    extra: Callable[[int], bool] | None = None
+    final_known: bool = False  # the final step was granted as final (or found from the data)
 
     def declare(self, name: str, lag: int = 0, on_final: bool = False) -> None:
         self.inputs[name] = (lag, on_final)
         self.held[name] = {}
 
-    def on_tick(self, step: int, time_ns: int, final: bool) -> bool:
-        """Record a tick; False if it is a duplicate of one already handled."""
-        if step <= self.last_step or (self.tick is not None and self.tick[0] == step):
-            return False
-        expected = self.last_step + 1
-        if step != expected:
-            raise LockstepError(f"tick {step} arrived but tick {expected} was expected (a tick was lost)")
-        self.tick = (step, time_ns, final)
+    def grant_problem(self, step: int, final: bool) -> str | None:
+        """Why a grant cannot be this run's (None if it can be)."""
+        if step > self.final_step:
+            return f"a grant of step {step}, beyond the final step {self.final_step}"
+        if final and self.final_known and step != self.final_step:
+            return f"a final grant of step {step}, the final step being {self.final_step}"
+        return None
+
+    def on_grant(self, step: int, final: bool) -> bool:
+        """Record a grant; True if it allows something new. A final grant may lower an earlier one
+        (the run ends early); the caller checked :meth:`grant_problem`."""
+        if final:
+            new = not self.final_known or self.granted != step
+            self.end_at(step)
+            self.granted = step
+            return new
+        if step <= self.granted:
+            return False  # an older grant, or the same again
+        self.granted = step
         return True
+
+    def end_at(self, step: int) -> None:
+        """Step ``step`` is the final one."""
+        self.final_step, self.final_known = step, True
+
+    @property
+    def finished(self) -> bool:
+        """The final step is known and done (or passed: a node that works ahead)."""
+        return self.final_known and self.last_step >= self.final_step
 
     def on_input(self, name: str, step: int, msg: object) -> None:
         if step in self.held[name]:
@@ -208,24 +279,27 @@ class StepGate:
         return [(n, lag) for n, (lag, on_final) in self.inputs.items() if on_final or not final]
 
     def ready(self) -> bool:
-        if self.tick is None:
+        k = self.last_step + 1
+        if k > self.granted or (self.final_known and k > self.final_step):
             return False
-        k, _, final = self.tick
-        if not all(k - lag < 0 or (k - lag) in self.held[n] for n, lag in self._needed(final)):
+        if self.extra is not None and not self.extra(k):
             return False
-        return self.extra is None or self.extra(k, final)
+        final = k >= self.final_step
+        return all(k - lag < 0 or (k - lag) in self.held[n] for n, lag in self._needed(final))
 
-    def take(self) -> tuple[tuple[int, int, bool], dict[str, object | None]]:
-        """Consume the current tick and its inputs (None for inputs not held: before step 0, or
-        not awaited at the final tick)."""
-        assert self.tick is not None and self.ready()
-        tick, k = self.tick, self.tick[0]
-        got = {n: self.held[n].pop(k - lag, None) for n, (lag, _) in self.inputs.items()}
+    def take(self) -> tuple[tuple[int, bool], dict[str, object | None]]:
+        """Consume the next step and its inputs: ((step, final), inputs by name; None for inputs
+        not held: before step 0, or not awaited at the final step)."""
+        assert self.ready()
+        k = self.last_step + 1
+        final = k >= self.final_step
+        needed = dict(self._needed(final))
+        got = {n: self.held[n].pop(k - lag, None) if n in needed else None for n, (lag, _) in self.inputs.items()}
         for n, (lag, _) in self.inputs.items():  # drop anything older (it can no longer be used)
-            for s in [s for s in self.held[n] if s < k - lag]:
+            for s in [s for s in self.held[n] if s <= k - lag]:
                 del self.held[n][s]
-        self.last_step, self.tick = k, None
-        return tick, got
+        self.last_step = k
+        return (k, final), got
 
 
 def unique_names(names: Iterable[str]) -> list[str]:
