@@ -3,6 +3,7 @@ distributed over six node processes equal the in-process run."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
@@ -17,17 +18,20 @@ from skijump.tools.inprocess import run_in_process
 ROOT = Path(__file__).resolve().parents[2]
 
 
-# scenario, end time: release, deck run, ramp and exit included (paper: release ~6.8 s, exit ~15 s;
-# MiG-29K: release ~9.0 s, exit ~13.9 s)
-CASES = [("paper_sea_state_4", 16.0), ("mig29k_vikramaditya", 15.0)]
+# scenario, end time, time after the ramp exit at which the run ends (None: the scenario's): release,
+# deck run, ramp and exit included (paper: release ~6.8 s, exit ~15 s; MiG-29K: release ~9.0 s, exit
+# ~13.9 s); the last case ends early (0.3 s after the exit, before its end time: the aircraft's request)
+CASES = [("paper_sea_state_4", 16.0, None), ("mig29k_vikramaditya", 15.0, None), ("mig29k_vikramaditya", 16.0, 0.3)]
 
 
-@pytest.fixture(params=CASES, ids=[c[0] for c in CASES])
+@pytest.fixture(params=CASES, ids=["paper_sea_state_4", "mig29k_vikramaditya", "mig29k_early_end"])
 def short_paper(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The scenario cut at its end time."""
-    name, end = request.param
+    name, end, after_exit = request.param
     doc = yaml.safe_load((ROOT / "scenarios" / f"{name}.yaml").read_text())
     doc["sim"]["end_time_s"] = end
+    if after_exit is not None:
+        doc["sim"]["after_exit_s"] = after_exit
     return write_scenario(tmp_path_factory.mktemp(name) / f"{name}.yaml", doc)
 
 
@@ -49,6 +53,10 @@ def test_distributed_run_equals_in_process_run(short_paper: Path, tmp_path: Path
     assert a == b
 
     n = step_count(scenario.sim.end_time_s, dt_to_ns(scenario.sim.dt_s))
+    if scenario.sim.after_exit_s < 1.0:  # the early end: the last step is the one after_exit_s past the exit
+        exit_t = next(e.t for e in result.events if e.kind == "ramp_exit")
+        n = math.ceil((exit_t + scenario.sim.after_exit_s) / scenario.sim.dt_s - 1e-6)  # the first step at or after it
+        assert n < step_count(scenario.sim.end_time_s, dt_to_ns(scenario.sim.dt_s))
     for topic in ("/clock", "/lockstep/tick", "/carrier/deck_state", "/aircraft/state", "/aircraft/gear",
                   "/tf", "/carrier/odom", "/aircraft/odom"):
         assert dist.counts[topic] == n + 1, topic
