@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from skijump.errors import LockstepError
-from skijump.sim.lockstep import ClockCore, Pacer, StepGate, dt_to_ns, step_count
+from skijump.sim.lockstep import ACK_EVERY, ClockCore, Pacer, StepGate, ack_due, dt_to_ns, step_count
 
 
 def test_step_times_are_exact_multiples_of_the_step() -> None:
@@ -17,86 +17,166 @@ def test_step_times_are_exact_multiples_of_the_step() -> None:
     assert core.time_ns(1499) == 14_990_000_000  # no floating-point drift over the run
 
 
-def test_clock_advances_only_when_every_participant_acknowledged() -> None:
-    core = ClockCore(("a", "b"), 10, 3)
+def test_clock_grants_a_window_beyond_the_step_every_participant_has_done() -> None:
+    core = ClockCore(("a", "b"), 10, 100, window=8)
     assert core.register("a") == (True, "registered")
-    assert not core.all_registered
+    assert not core.all_registered and core.grantable() == -1
     assert core.register("c")[0] is False
     core.register("b")
-    assert core.all_registered and core.may_advance()
-    assert core.next_tick() == 0
-    assert not core.may_advance()
-    assert core.ack("a", 0) is False and core.pending() == ["b"]
-    assert core.ack("b", 0) is True and core.may_advance()
+    assert core.grantable() == 0  # tick 0 alone first: every node's first step
+    assert core.grant(0, now=1.0) == (0, False)
+    assert core.grantable() == 0 and core.pending() == ["a", "b"]
+    core.ack("a", 0, now=1.1)
+    assert core.grantable() == 0 and core.pending() == ["b"]  # b has not done step 0
+    core.ack("b", 0, now=1.2)
+    assert core.grantable() == 8  # everyone did step 0: 8 steps beyond it
+    core.grant(8, now=1.3)
     assert core.register("late")[0] is False  # no joining once started
-    for k in (1, 2, 3):
-        assert core.next_tick() == k
-        core.ack("a", k)
-        core.ack("b", k)
-    assert core.finished and not core.may_advance()
-    with pytest.raises(LockstepError):
-        core.next_tick()
+    core.ack("a", 7, now=1.4)  # a is at 7; b still at 0: the window is counted from the slowest
+    assert core.done_step == 0 and core.grantable() == 8
+    core.ack("b", 5, now=1.5)
+    assert core.done_step == 5 and core.grantable() == 13
+    core.ack("b", 3, now=1.6)  # an older acknowledgement arriving late changes nothing
+    assert core.done_step == 5
+    with pytest.raises(LockstepError, match="acknowledged step 9 before tick 9"):
+        core.ack("a", 9, now=1.7)
 
 
-def test_ack_of_a_future_step_is_a_protocol_error_and_old_ones_are_ignored() -> None:
-    core = ClockCore(("a",), 10, 5)
+def test_the_final_step_is_granted_as_final_and_the_run_finishes_when_all_did_it() -> None:
+    core = ClockCore(("a", "b"), 10, 12, window=8)
     core.register("a")
-    core.next_tick()
-    core.ack("a", 0)
-    core.next_tick()
-    assert core.ack("a", 0) is False  # a duplicate of step 0
-    with pytest.raises(LockstepError, match="acknowledged step 5 before tick 5"):
-        core.ack("a", 5)
+    core.register("b")
+    core.grant(0, 0.0)
+    core.ack("a", 0, 0.0)
+    core.ack("b", 0, 0.0)
+    assert core.grant(core.grantable(), 0.0) == (8, False)
+    core.ack("a", 8, 0.0)
+    core.ack("b", 8, 0.0)
+    assert core.grantable() == 12  # never beyond the final step
+    assert core.grant(12, 0.0) == (12, True)
+    assert not core.finished
+    core.ack("a", 12, 0.0)
+    assert not core.finished and core.pending() == ["b"]
+    core.ack("b", 12, 0.0)
+    assert core.finished and core.grantable() == 12
+    with pytest.raises(LockstepError):
+        core.grant(13, 0.0)
+
+
+def test_a_participant_can_end_the_run_below_a_grant_already_sent() -> None:
+    core = ClockCore(("a", "b"), 10, 100, window=8)
+    core.register("a")
+    core.register("b")
+    core.grant(0, 0.0)
+    core.ack("a", 0, 0.0)
+    core.ack("b", 0, 0.0)
+    core.grant(8, 0.0)
+    core.ack("a", 4, 0.0, end_run=True)  # a's step 4 asks to end: step 5 is final
+    assert core.final_step == 5 and core.needs_final_grant()
+    assert core.grant(5, 0.0) == (5, True)  # the final grant lowers the grant of 8
+    assert not core.needs_final_grant() and core.pending() == ["a", "b"]
+    core.ack("b", 7, 0.0)  # b had passed step 5 (it works ahead): it is done too
+    core.ack("a", 5, 0.0)
+    assert core.finished
+
+
+def test_a_silent_participant_is_overdue_and_named() -> None:
+    core = ClockCore(("a", "b"), 10, 100, window=8)
+    core.register("a")
+    core.register("b")
+    core.grant(0, 0.0)
+    core.ack("a", 0, 0.5)
+    core.ack("b", 0, 0.5)
+    core.grant(8, 1.0)
+    core.ack("a", 8, 2.0)
+    core.ack("b", 3, 2.5)  # b is slow but alive
+    assert core.overdue(now=3.4, limit=1.0) == []  # silent for 0.9 s only
+    assert core.overdue(now=3.6, limit=1.0) == ["b"]  # a acknowledged the grant: not pending
+    assert core.overdue(now=10.0, limit=1.0) == ["b"]
 
 
 def test_pause_and_step_n_budget() -> None:
-    core = ClockCore(("a",), 10, 100)
+    core = ClockCore(("a",), 10, 100, window=8)
     core.register("a")
     core.pause()
-    assert not core.may_advance()
+    assert core.grantable() == -1  # started paused: not even tick 0
     core.step_n(2)
-    for k in (0, 1):
-        assert core.may_advance()
-        core.next_tick()
-        core.ack("a", k)
-    assert not core.may_advance()  # budget used: paused again
+    assert core.grantable() == 0  # tick 0 alone first, then the rest of the budget
+    core.grant(0, 0.0)
+    core.ack("a", 0, 0.0)
+    assert core.grantable() == 1  # one step of the budget left
+    core.grant(1, 0.0)
+    core.ack("a", 1, 0.0)
+    assert core.grantable() == 1  # budget used: paused again
     core.resume()
-    assert core.may_advance()
+    assert core.grantable() == 9
 
 
-def test_gate_waits_for_tick_and_inputs_and_refuses_gaps_and_duplicates() -> None:
-    gate = StepGate()
+def test_gate_runs_granted_steps_as_their_inputs_arrive() -> None:
+    gate = StepGate(final_step=10)
     gate.declare("deck")
     gate.declare("state", lag=1)
-    assert gate.on_tick(0, 0, False)
     gate.on_input("deck", 0, "d0")
+    assert not gate.ready()  # not granted yet
+    assert gate.on_grant(3, False)
     assert gate.ready()  # step 0 needs state of step -1: none
-    (step, _, _), got = gate.take()
-    assert step == 0 and got == {"deck": "d0", "state": None}
-    assert gate.on_tick(0, 0, False) is False  # duplicate tick ignored
-    gate.on_tick(1, 10, False)
+    (step, final), got = gate.take()
+    assert (step, final) == (0, False) and got == {"deck": "d0", "state": None}
+    assert gate.on_grant(2, False) is False  # an older grant changes nothing
     gate.on_input("deck", 1, "d1")
+    gate.on_input("deck", 2, "d2")
     assert not gate.ready()  # waits for state of step 0
     gate.on_input("state", 0, "s0")
-    assert gate.ready()
     assert gate.take()[1] == {"deck": "d1", "state": "s0"}
-    with pytest.raises(LockstepError, match="tick 3 arrived but tick 2 was expected"):
-        gate.on_tick(3, 30, False)
+    assert not gate.ready()
+    gate.on_input("state", 1, "s1")
+    assert gate.take()[1] == {"deck": "d2", "state": "s1"}
+    gate.on_input("deck", 3, "d3")
+    gate.on_input("deck", 4, "d4")
+    gate.on_input("state", 2, "s2")
+    gate.on_input("state", 3, "s3")
+    gate.take()
+    assert not gate.ready()  # step 4 is not granted
     with pytest.raises(LockstepError, match="arrived twice"):
         gate.on_input("deck", 5, "x")
         gate.on_input("deck", 5, "y")
 
 
-def test_a_participant_can_end_the_run_at_the_next_tick() -> None:
-    core = ClockCore(("a",), 10, 100)
-    core.register("a")
-    for k in range(5):
-        core.next_tick()
-        core.ack("a", k)
-    core.end_after_current()
-    assert core.next_tick() == 5 and core.final_step == 5
-    core.ack("a", 5)
-    assert core.finished
+def test_gate_at_the_final_step_awaits_and_hands_over_only_its_inputs() -> None:
+    gate = StepGate(final_step=2)
+    gate.declare("deck", on_final=True)
+    gate.declare("wind")
+    assert gate.grant_problem(3, False) is not None  # beyond the run
+    gate.on_grant(2, True)
+    for k in (0, 1):
+        gate.on_input("deck", k, f"d{k}")
+        gate.on_input("wind", k, f"w{k}")
+        gate.take()
+    gate.on_input("deck", 2, "d2")
+    gate.on_input("wind", 2, "w2")  # sent by a node that did not know step 2 was final
+    assert gate.ready()
+    assert gate.take() == ((2, True), {"deck": "d2", "wind": None})
+    assert gate.finished and not gate.ready()
+
+
+def test_a_final_grant_lowers_the_grant_and_ends_a_node_that_passed_it() -> None:
+    gate = StepGate(final_step=100)
+    gate.on_grant(8, False)
+    for _ in range(7):
+        gate.take()  # a node without inputs (the carrier) runs ahead to its grant
+    assert gate.last_step == 6 and not gate.finished
+    assert gate.grant_problem(5, True) is None
+    gate.on_grant(5, True)
+    assert gate.finished and not gate.ready()
+    assert gate.grant_problem(4, True) is not None  # a second, different final step
+
+
+def test_acknowledgements_every_few_steps_and_at_the_grant() -> None:
+    due = [k for k in range(40) if ack_due(k, granted=39, final=False, end_run=False)]
+    assert due[0] == 0 and due[-1] == 39 and all(b - a <= ACK_EVERY for a, b in zip(due, due[1:], strict=False))
+    assert len(due) <= 2 + 40 // ACK_EVERY  # a few, not one a step
+    assert ack_due(13, granted=13, final=False, end_run=False)  # caught up with the grant: says so
+    assert ack_due(14, granted=40, final=True, end_run=False) and ack_due(14, granted=40, final=False, end_run=True)
 
 
 def test_a_repeated_registration_is_accepted_even_after_the_start() -> None:
@@ -104,7 +184,7 @@ def test_a_repeated_registration_is_accepted_even_after_the_start() -> None:
     core = ClockCore(("a", "b"), 10, 5)
     core.register("a")
     core.register("b")
-    core.next_tick()
+    core.grant(0, 0.0)
     assert core.register("b") == (True, "'b' was already registered")
     assert core.register("c")[0] is False
 
@@ -143,3 +223,12 @@ def test_a_resume_restarts_the_schedule_from_its_tick() -> None:
     assert pacer.due(500) == 70.0
     assert pacer.due(600) == pytest.approx(70.0 + 100 * 0.01 / 2.0)
     assert pacer.steps_behind(500, now=70.0) == 0
+
+
+def test_the_ticks_due_at_a_time_are_those_whose_deadline_passed() -> None:
+    pacer = Pacer(dt_to_ns(0.01), 1.0)
+    pacer.begin(1, now=5.0)
+    assert pacer.due_through(5.0) == 1
+    assert pacer.due_through(pacer.due(7)) == 7  # a timer firing at a deadline finds that tick due
+    assert pacer.due_through(pacer.due(7) - 1e-4) == 6
+    assert pacer.due_through(5.25) == 26  # 0.25 s late: ticks 2..26 are all due (caught up at once)

@@ -117,10 +117,8 @@ class ClockCore:
         """The highest step that may be granted now, pacing aside (``step`` when none more may)."""
         if not self.all_registered or self.finished:
             return self.step
-        if self.step < 0:
-            return 0
         done = self.done_step
-        upto = min(self.final_step, done + self.window if done >= 0 else 0)
+        upto = min(self.final_step, done + self.window if done >= 0 else 0)  # tick 0 alone first
         if self.paused:
             upto = min(upto, self.step + (self.budget or 0))
         return max(upto, self.step)
