@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 import os
+import random
 import stat
 from pathlib import Path
+from typing import Any
 
 import pytest
 from rclpy.serialization import serialize_message
 from skijump_interfaces.msg import AircraftState, GearLeg, GearState, LaunchCommand
 
 from skijump.errors import ConfigError, LockstepError
-from skijump.nodes.auth import Signer, canonical, read_key, tag, write_key
+from skijump.nodes.auth import Signer, canonical, read_key, tag, walk, write_key
 from skijump.nodes.convert import command_from_msg, enum_problem
 from skijump.record.bag import typestore
+from skijump.record.steptable import STREAMS, message_class
 
 KEY = bytes(range(32))
 
@@ -34,6 +37,38 @@ def test_the_canonical_encoding_is_the_same_for_rclpy_and_rosbags_messages() -> 
     gear = GearState(step=3, legs=[GearLeg(name=n, stroke=0.1 * i, contact=i == 1) for i, n in enumerate(("nose", "right", "left"))])
     for msg, msgtype in ((_state(), "skijump_interfaces/msg/AircraftState"), (gear, "skijump_interfaces/msg/GearState")):
         assert canonical(msg) == canonical(_as_rosbags(msg, msgtype))
+
+
+def _random_fill(msg: Any, rng: random.Random) -> Any:
+    """Every scalar field of an rclpy message (nested ones included) set to a random value of its type."""
+    for name, kind in msg.get_fields_and_field_types().items():
+        value = getattr(msg, name)
+        if kind == "boolean":
+            setattr(msg, name, rng.random() < 0.5)
+        elif kind in ("double", "float"):
+            setattr(msg, name, rng.uniform(-1e6, 1e6))
+        elif kind.startswith(("uint", "int", "octet")):
+            setattr(msg, name, rng.randrange(0, 200))
+        elif kind == "string":
+            setattr(msg, name, "".join(rng.choice("abcé ;:{") for _ in range(rng.randrange(0, 9))))
+        elif hasattr(value, "get_fields_and_field_types"):
+            _random_fill(value, rng)
+    return msg
+
+
+def test_the_compiled_canonical_encoding_gives_the_bytes_of_the_walk() -> None:
+    # the generated per-class encoder (canonical) against the definition (walk), on random messages
+    # of every signed type, rclpy and rosbags alike, so no tag changes
+    rng = random.Random(7)
+    types = sorted({s.msgtype for s in STREAMS} | {"skijump_interfaces/msg/Tick", "skijump_interfaces/msg/StepAck",
+                                                   "skijump_interfaces/msg/ClockStatus"})  # fmt: skip
+    for msgtype in types:
+        for _ in range(20):
+            msg = _random_fill(message_class(msgtype)(), rng)
+            if msgtype.endswith("GearState"):
+                msg.legs = [_random_fill(GearLeg(), rng) for _ in range(3)]  # nose, right, left
+            assert canonical(msg) == walk(msg), msgtype
+            assert canonical(_as_rosbags(msg, msgtype)) == walk(msg), msgtype
 
 
 def test_a_signed_message_verifies_and_any_change_or_another_run_does_not() -> None:

@@ -142,14 +142,88 @@ def _is_msg(value: Any) -> bool:
     return hasattr(value, "get_fields_and_field_types") or dataclasses.is_dataclass(value)
 
 
-def canonical(msg: Any, skip: str = "auth") -> bytes:
-    """The message's fields (but ``skip``) in definition order, unambiguously encoded."""
+def walk(msg: Any, skip: str = "auth") -> bytes:
+    """The canonical encoding by walking the value (its definition; :func:`canonical` is the same
+    bytes, faster): the message's fields but ``skip`` in definition order, unambiguously encoded."""
     out: list[bytes] = [b"{"]
     for name in _field_names(type(msg), msg):
         if name != skip:
             _encode(getattr(msg, name), out)
     out.append(b"}")
     return b"".join(out)
+
+
+def _text(v: str) -> bytes:
+    data = v.encode("utf-8")
+    return b"s%d:%s" % (len(data), data)
+
+
+def _walked(v: Any) -> bytes:
+    out: list[bytes] = []
+    _encode(v, out)
+    return b"".join(out)
+
+
+def _plan(value: Any, path: str, parts: list[tuple[bool, str]]) -> None:
+    """Append to ``parts`` how to encode ``value`` (reached as ``path`` from the message ``m``) as
+    :func:`_encode` does: (True, a float's path) or (False, an expression giving bytes)."""
+    cls = type(value)
+    if cls is float:
+        parts.append((True, path))
+    elif cls is bool:
+        parts.append((False, f'(b"T" if {path} else b"F")'))
+    elif cls is int:
+        parts.append((False, f'b"i%d;" % {path}'))
+    elif cls is str:
+        parts.append((False, f"_text({path})"))
+    elif _is_msg(value):
+        parts.append((False, 'b"{"'))
+        for name in _field_names(cls, value):
+            _plan(getattr(value, name), f"{path}.{name}", parts)
+        parts.append((False, 'b"}"'))
+    else:  # sequences, numpy values: walked, whatever they hold
+        parts.append((False, f"_walked({path})"))
+
+
+_CANONICAL: dict[type, Callable[[Any], bytes]] = {}  # message class -> its encoder (tag field skipped)
+
+
+def _compiled(cls: type, msg: Any) -> Callable[[Any], bytes]:
+    """The canonical encoding of ``cls`` messages as one generated function (the fields, and the
+    class of each scalar, taken from the first message: a message class's scalar fields hold one
+    class of value, rclpy and rosbags alike). Each run of floats is packed at once."""
+    parts: list[tuple[bool, str]] = [(False, 'b"{"')]
+    for name in _field_names(cls, msg):
+        if name != "auth":
+            _plan(getattr(msg, name), f"m.{name}", parts)
+    parts.append((False, 'b"}"'))
+    env: dict[str, Any] = {"_text": _text, "_walked": _walked, "_D": b"d"}
+    exprs: list[str] = []
+    run: list[str] = []
+    for is_float, code in [*parts, (False, "")]:
+        if is_float:
+            run.append(code)
+            continue
+        if run:
+            env[f"_F{len(run)}"] = struct.Struct("<" + "cd" * len(run)).pack
+            exprs.append(f"_F{len(run)}({', '.join(f'_D, {f}' for f in run)})")
+            run = []
+        if code:
+            exprs.append(code)
+    source = "def encode(m):\n    return b''.join((" + ", ".join(exprs) + ",))\n"
+    exec(compile(source, f"<canonical {cls.__name__}>", "exec"), env)
+    return env["encode"]  # type: ignore[no-any-return]
+
+
+def canonical(msg: Any, skip: str = "auth") -> bytes:
+    """The message's fields (but ``skip``) in definition order, unambiguously encoded (:func:`walk`)."""
+    if skip != "auth":
+        return walk(msg, skip)
+    cls = type(msg)
+    enc = _CANONICAL.get(cls)
+    if enc is None:
+        enc = _CANONICAL[cls] = _compiled(cls, msg)
+    return enc(msg)
 
 
 def tag(key: bytes, topic: str, msg: Any) -> str:
