@@ -212,7 +212,7 @@ def _compiled(cls: type, msg: Any) -> Callable[[Any], bytes]:
             exprs.append(code)
     source = "def encode(m):\n    return b''.join((" + ", ".join(exprs) + ",))\n"
     exec(compile(source, f"<canonical {cls.__name__}>", "exec"), env)
-    return env["encode"]  # type: ignore[no-any-return]
+    return env["encode"]
 
 
 def canonical(msg: Any, skip: str = "auth") -> bytes:
