@@ -80,6 +80,22 @@ def test_a_participant_can_end_the_run_below_a_grant_already_sent() -> None:
     assert core.finished
 
 
+def test_an_early_end_after_the_final_step_was_granted_is_granted_again_lowered() -> None:
+    core = ClockCore(("a",), 10, 12, window=32)
+    core.register("a")
+    core.grant(0, 0.0)
+    core.ack("a", 0, 0.0)
+    assert core.grant(core.grantable(), 0.0) == (12, True)  # the window reaches the end time
+    core.ack("a", 9, 0.0, end_run=True)
+    assert core.needs_final_grant() and core.grant(10, 0.0) == (10, True)
+    core.ack("a", 10, 0.0)
+    assert core.finished
+    gate = StepGate(final_step=12)
+    gate.on_grant(12, True)
+    assert gate.grant_problem(10, True) is None and gate.on_grant(10, True) and gate.final_step == 10
+    assert gate.grant_problem(11, True) is not None  # never raised again
+
+
 def test_a_silent_participant_is_overdue_and_named() -> None:
     core = ClockCore(("a", "b"), 10, 100, window=8)
     core.register("a")
@@ -168,7 +184,6 @@ def test_a_final_grant_lowers_the_grant_and_ends_a_node_that_passed_it() -> None
     assert gate.grant_problem(5, True) is None
     gate.on_grant(5, True)
     assert gate.finished and not gate.ready()
-    assert gate.grant_problem(4, True) is not None  # a second, different final step
 
 
 def test_acknowledgements_every_few_steps_and_at_the_grant() -> None:

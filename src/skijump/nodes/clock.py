@@ -1,10 +1,11 @@
-"""The lockstep clock node: publishes ``/clock`` and the ticks, and waits for every participant.
+"""The lockstep clock node: publishes the grants (ticks) and ``/clock``, and follows every participant.
 
 Protocol and guarantees: see :mod:`skijump.sim.lockstep`. Modes (scenario ``clock`` section):
-``asap`` (next tick as soon as every participant acknowledged) or ``paced`` at ``rate`` x real
-time: tick k is due at t_k / rate after the start (:class:`skijump.sim.lockstep.Pacer`; no drift, a
-run that fell behind catches up), the schedule starting at tick 1 once every participant has done
-step 0; progress lines say how far a paced run is behind schedule when it is. Services:
+``asap`` (grants up to ``GRANT_WINDOW`` steps beyond the step every participant has done) or
+``paced`` at ``rate`` x real time: tick k is granted when it is due, at t_k / rate after the start
+(:class:`skijump.sim.lockstep.Pacer`; no drift, a run that fell behind catches up: every overdue
+tick at once), the schedule starting at tick 1 once every participant has done step 0; progress
+lines say how far a paced run is behind schedule when it is. Services:
 ``/lockstep/pause`` and ``/lockstep/resume`` (std_srvs/Trigger), ``/lockstep/step``
 (skijump_interfaces/StepN: n more steps, then paused). Progress (sim time, real-time factor) is
 printed every ``progress_period_s`` and published on ``/lockstep/status``.

@@ -4,10 +4,12 @@ A subclass runs one stage of the step table (:mod:`skijump.record.steptable`): :
 subscribes to the stage's inputs and creates the publishers of its outputs, as the table gives
 them; it implements :meth:`LockstepNode.on_step`, which publishes the step's outputs
 (:meth:`LockstepNode.publish_outputs`). The base class
-registers with the clock, holds each tick until every declared input for that step has arrived
-(messages carry their step index in a ``step`` field), calls ``on_step`` exactly once per step in
-order, then acknowledges. It exits when the final tick is done, or with an error when the clock
-reports a failure or falls silent for longer than the scenario's clock timeout.
+registers with the clock, runs each step the clock has granted as soon as every declared input
+for that step has arrived (messages carry their step index in a ``step`` field), calling
+``on_step`` exactly once per step in order, and acknowledges every few steps
+(:func:`skijump.sim.lockstep.ack_due`). It exits when the final step is done (or passed, when a
+final grant lowered an earlier one), or with an error when the clock reports a failure or falls
+silent for longer than the scenario's clock timeout.
 """
 
 from __future__ import annotations

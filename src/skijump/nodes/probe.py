@@ -1,4 +1,4 @@
-"""Probe participant: takes part in the lockstep and logs every tick it handles.
+"""Probe participant: takes part in the lockstep and logs every step it handles.
 
 Used to check and benchmark the lockstep backbone without physics: each step it optionally busies
 itself for ``work_ms`` (wall), then writes one JSON line ``{"step", "t_ns", "final", "wall"}`` to

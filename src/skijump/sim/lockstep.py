@@ -149,6 +149,7 @@ class ClockCore:
         self.heard[name] = now
         if end_run and step + 1 < self.final_step:
             self.final_step = step + 1
+            self.final_sent = False  # the final grant goes out again, lowered
         self.acked[name] = max(self.acked[name], step)
 
     @property
@@ -240,10 +241,8 @@ class StepGate:
 
     def grant_problem(self, step: int, final: bool) -> str | None:
         """Why a grant cannot be this run's (None if it can be)."""
-        if step > self.final_step:
+        if step > self.final_step:  # a final grant may only lower the final step (an early end)
             return f"a grant of step {step}, beyond the final step {self.final_step}"
-        if final and self.final_known and step != self.final_step:
-            return f"a final grant of step {step}, the final step being {self.final_step}"
         return None
 
     def on_grant(self, step: int, final: bool) -> bool:
