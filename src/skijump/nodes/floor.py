@@ -62,7 +62,7 @@ class FloorNode(LockstepNode):
         super().__init__(name, scenario)
         self.floor = GRAPH[kind]
         for input_name, topic, msgtype, on_final in self.floor.inputs:
-            self.add_input(input_name, message_class(msgtype), topic, 0, on_final)
+            self.add_input(input_name, msgtype, topic, 0, on_final)
         self.outputs = [(self.create_publisher(message_class(m), t, qos), message_class(m)) for t, m, qos in self.floor.outputs]
 
     def start(self) -> None:

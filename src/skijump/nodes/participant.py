@@ -33,6 +33,7 @@ from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
 from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages, time_msg
 from skijump.params import Config
+from skijump.record.bag import typestore
 from skijump.record.steptable import STREAM, Stage, message_class, stage
 from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, ack_due, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
@@ -110,7 +111,7 @@ class LockstepNode(Node):
         """Take the inputs and create the publishers of the step table's stage ``kind``."""
         self.stage = stage(kind)
         for name in self.stage.inputs:
-            self.add_input(name, message_class(STREAM[name].msgtype), STREAM[name].topic)
+            self.add_input(name, STREAM[name].msgtype, STREAM[name].topic)
         self._outputs = {s.name: self.create_publisher(message_class(s.msgtype), s.topic, topics.DATA_QOS)
                          for s in self.stage.outputs}
         return self.stage
@@ -134,16 +135,28 @@ class LockstepNode(Node):
             for m in stream_messages(s, data[s.name], step, data):
                 self._outputs[s.name].publish(m)
 
-    def add_input(self, name: str, msg_type: Any, topic: str, lag: int = 0, on_final: bool = False) -> None:
-        """Require, for step k, the message on ``topic`` whose ``step`` field is k - lag (at the
-        final tick only if ``on_final``)."""
+    def add_input(self, name: str, msgtype: str, topic: str, lag: int = 0, on_final: bool = False) -> None:
+        """Require, for step k, the message (of type ``msgtype``, "package/msg/Name") on ``topic``
+        whose ``step`` field is k - lag (at the final step only if ``on_final``)."""
         self.gate.declare(name, lag, on_final)
 
         def on_msg(msg: Any) -> None:
-            if self.until_registered(lambda: on_msg(msg)) and self.accept_input(name, topic, msg):
+            if self.accept_input(name, topic, msg):
                 self._run_ready()
 
-        self.create_subscription(msg_type, topic, on_msg, topics.DATA_QOS)
+        self.subscribe_raw(topic, msgtype, on_msg)
+
+    def subscribe_raw(self, topic: str, msgtype: str, handle: Callable[[Any], object]) -> None:
+        """Subscribe to ``topic``, taking the serialized message and decoding it with rosbags (about
+        half the time of rclpy's message objects, and the tag check on them too), once registered."""
+        store = typestore()
+        cls = message_class(msgtype)
+
+        def on_raw(data: bytes) -> None:
+            if self.until_registered(lambda: on_raw(data)):
+                handle(store.deserialize_cdr(data, msgtype))
+
+        self.create_subscription(cls, topic, on_raw, topics.DATA_QOS, raw=True)
 
     def accept_input(self, name: str, topic: str, msg: Any, verified: bool = False) -> bool:
         """Hold ``msg`` as input ``name`` of its step, or drop it as foreign: an out-of-range

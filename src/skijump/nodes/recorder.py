@@ -39,7 +39,7 @@ from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
-from skijump.record.bag import BagWriter, typestore
+from skijump.record.bag import BagWriter
 from skijump.record.live import LIVE_ENV, LiveView
 from skijump.record.steptable import AT_FINAL, DERIVED, PRODUCER, STREAMS, message_class
 from skijump.sim.lockstep import NS_PER_S
@@ -74,29 +74,24 @@ class RecorderNode(LockstepNode):
         if out is None:
             raise ConfigError("--out", "the recorder needs an output directory")
         self.bag = BagWriter(out / "bag", scenario_text(scenario), storage)
-        self.store = typestore()
         # a stream of any number of messages per step ("many": the events) is held apart, by step,
         # until the first stream of its stage (the aircraft state) announces how many there are
         self.many: dict[str, dict[int, list[Any]]] = {s.name: {} for s in STREAMS if s.many}
         for s in STREAMS:
             if not s.many:
                 self.gate.declare(s.name, 0, s.name in AT_FINAL)
-            self._subscribe_raw(s.name, s.topic, s.msgtype)
+            self.subscribe_raw(s.topic, s.msgtype, self._receiver(s.name, s.topic))
         self.gate.extra = self._many_held
         self.scene = SceneStream(scenario, self._dt_ns)
         self.derived_pubs = {topic: self.create_publisher(message_class(DERIVED[topic]), topic, qos)
                              for topic, qos in DERIVED_QOS.items()}
         self.live = _live_from_env()
 
-    def _subscribe_raw(self, name: str, topic: str, msgtype: str) -> None:
-        """Take the serialized message (no rclpy decoding) and decode it once with rosbags."""
-        qos = topics.DATA_QOS
+    def _receiver(self, name: str, topic: str) -> Any:
+        """What to do with a message of stream ``name`` (decoded by rosbags)."""
         held = self.many.get(name)
 
-        def on_raw(data: bytes) -> None:
-            if not self.until_registered(lambda: on_raw(data)):
-                return
-            msg = self.store.deserialize_cdr(data, msgtype)
+        def on_msg(msg: Any) -> None:
             why = self.signer.problem(topic, msg)
             if why is not None:
                 self.drop_foreign(topic, why)
@@ -113,7 +108,7 @@ class RecorderNode(LockstepNode):
             else:
                 self.drop_foreign(topic, f"a message for step {msg.step}, which is past or beyond the run")
 
-        self.create_subscription(message_class(msgtype), topic, on_raw, qos, raw=True)
+        return on_msg
 
     def _announced(self, name: str, step: int) -> Any:
         """The message announcing how many messages of the many-stream ``name`` step ``step`` has."""
