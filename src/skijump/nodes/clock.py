@@ -63,6 +63,7 @@ class ClockNode(Node):
         self._t_created = time.monotonic()
         self._t_start: float | None = None  # wall time of tick 0 (paced: where tick 0 was due on the schedule)
         self._pace_timer: Any = None
+        self._counts = [0, 0]  # grants sent, acknowledgements received
         self._last_progress = 0.0
         self.signer = Signer(key_from_env(), new_run_id())
         self.scenario_hash = scenario_hash(scenario_text(scenario))
@@ -199,6 +200,7 @@ class ClockNode(Node):
             self._foreign(topics.ACK, why)
             return
         self.core.ack(msg.participant, int(msg.step), time.monotonic(), bool(msg.end_run))
+        self._counts[1] += 1
         self._advance()
 
     def _advance(self) -> None:
@@ -244,6 +246,7 @@ class ClockNode(Node):
     def _publish_grant(self, upto: int) -> None:
         now = time.monotonic()
         step, final = self.core.grant(upto, now)
+        self._counts[0] += 1
         if step == 0:
             self._t_start = now
             self.get_logger().info("all participants registered; starting")
@@ -263,8 +266,9 @@ class ClockNode(Node):
             self.message += f", {self.foreign.count} foreign message(s) dropped"
         self._publish_status()
         usage = resource.getrusage(resource.RUSAGE_SELF)
-        self.get_logger().info(f"{self.message}, real-time factor {self._rtf():.2f}, "
-                               f"process CPU {usage.ru_utime + usage.ru_stime:.2f} s (start-up included)")  # fmt: skip
+        grants, acks = self._counts
+        self.get_logger().info(f"{self.message}, real-time factor {self._rtf():.2f}, {grants} grants and {acks} "
+                               f"acknowledgements, process CPU {usage.ru_utime + usage.ru_stime:.2f} s (start-up included)")  # fmt: skip
         self.done = True
 
     def _behind(self, now: float) -> str:

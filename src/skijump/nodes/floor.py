@@ -21,7 +21,7 @@ from typing import Any
 from skijump.nodes import topics
 from skijump.nodes.convert import time_msg
 from skijump.nodes.participant import LockstepNode
-from skijump.nodes.recorder import DERIVED_QOS
+from skijump.nodes.recorder import DERIVED_QOS, publish_derived
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.params import Config
 from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAMS, message_class
@@ -63,7 +63,7 @@ class FloorNode(LockstepNode):
         self.floor = GRAPH[kind]
         for input_name, topic, msgtype, on_final in self.floor.inputs:
             self.add_input(input_name, msgtype, topic, 0, on_final)
-        self.outputs = [(self.create_publisher(message_class(m), t, qos), message_class(m)) for t, m, qos in self.floor.outputs]
+        self.outputs = [(self.create_publisher(message_class(m), t, qos), message_class(m), t) for t, m, qos in self.floor.outputs]
 
     def start(self) -> None:
         super().start()
@@ -72,13 +72,13 @@ class FloorNode(LockstepNode):
 
     def _publish(self, step: int) -> None:
         stamp = time_msg(step * self._dt_ns)
-        for pub, msg_type in self.outputs:
+        for pub, msg_type, topic in self.outputs:
             msg = msg_type()
             if hasattr(msg, "step"):
                 msg.step = step
             if hasattr(msg, "header"):
                 msg.header.stamp = stamp
-            pub.publish(msg)
+            publish_derived(pub, topic, msg)  # a data stream is never ON_DEMAND: always published
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         if not final or self.floor.at_final:

@@ -64,6 +64,18 @@ DERIVED_QOS = {
 }
 
 
+# the derived topics of every step, published on the graph only while someone subscribes (as the
+# clock's /clock): a viewer that joins gets the next step's; the others (the scene, the static
+# transforms, the trace, a few a run) always, for a viewer that joins late
+ON_DEMAND = frozenset({topics.TF, topics.CARRIER_ODOM, topics.AIRCRAFT_ODOM})
+
+
+def publish_derived(pub: Any, topic: str, msg: Any) -> None:
+    """Publish a derived standard message (:data:`ON_DEMAND`: only to a subscriber)."""
+    if topic not in ON_DEMAND or pub.get_subscription_count():
+        pub.publish(msg)
+
+
 def stamp_ns(msg: Any) -> int:
     return int(msg.header.stamp.sec) * NS_PER_S + int(msg.header.stamp.nanosec)
 
@@ -163,7 +175,7 @@ class RecorderNode(LockstepNode):
         carrier, aircraft = carrier_from_msg(inputs["carrier"], t), aircraft_from_msg(inputs["aircraft"], t)
         for topic, msg in self.scene.messages(step, carrier, aircraft, final):
             self._write_cdr(topic, time_ns, serialize_message(msg))
-            self.derived_pubs[topic].publish(msg)
+            publish_derived(self.derived_pubs[topic], topic, msg)
         if final:
             self.on_close("done")
         elif step % FLUSH_STEPS == FLUSH_STEPS - 1:
