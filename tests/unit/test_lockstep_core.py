@@ -42,13 +42,19 @@ def test_clock_grants_a_window_beyond_the_step_every_participant_has_done() -> N
         core.ack("a", 9, now=1.7)
 
 
+def _past_step_0(names: tuple[str, ...], final: int, window: int = 8, now: float = 0.0) -> ClockCore:
+    """A clock whose participants all registered and did step 0 (acknowledged at ``now``)."""
+    core = ClockCore(names, 10, final, window=window)
+    for n in names:
+        core.register(n)
+    core.grant(0, now)
+    for n in names:
+        core.ack(n, 0, now)
+    return core
+
+
 def test_the_final_step_is_granted_as_final_and_the_run_finishes_when_all_did_it() -> None:
-    core = ClockCore(("a", "b"), 10, 12, window=8)
-    core.register("a")
-    core.register("b")
-    core.grant(0, 0.0)
-    core.ack("a", 0, 0.0)
-    core.ack("b", 0, 0.0)
+    core = _past_step_0(("a", "b"), 12)
     assert core.grant(core.grantable(), 0.0) == (8, False)
     core.ack("a", 8, 0.0)
     core.ack("b", 8, 0.0)
@@ -64,12 +70,7 @@ def test_the_final_step_is_granted_as_final_and_the_run_finishes_when_all_did_it
 
 
 def test_a_participant_can_end_the_run_below_a_grant_already_sent() -> None:
-    core = ClockCore(("a", "b"), 10, 100, window=8)
-    core.register("a")
-    core.register("b")
-    core.grant(0, 0.0)
-    core.ack("a", 0, 0.0)
-    core.ack("b", 0, 0.0)
+    core = _past_step_0(("a", "b"), 100)
     core.grant(8, 0.0)
     core.ack("a", 4, 0.0, end_run=True)  # a's step 4 asks to end: step 5 is final
     assert core.final_step == 5 and core.needs_final_grant()
@@ -81,10 +82,7 @@ def test_a_participant_can_end_the_run_below_a_grant_already_sent() -> None:
 
 
 def test_an_early_end_after_the_final_step_was_granted_is_granted_again_lowered() -> None:
-    core = ClockCore(("a",), 10, 12, window=32)
-    core.register("a")
-    core.grant(0, 0.0)
-    core.ack("a", 0, 0.0)
+    core = _past_step_0(("a",), 12, window=32)
     assert core.grant(core.grantable(), 0.0) == (12, True)  # the window reaches the end time
     core.ack("a", 9, 0.0, end_run=True)
     assert core.needs_final_grant() and core.grant(10, 0.0) == (10, True)
@@ -97,12 +95,7 @@ def test_an_early_end_after_the_final_step_was_granted_is_granted_again_lowered(
 
 
 def test_a_silent_participant_is_overdue_and_named() -> None:
-    core = ClockCore(("a", "b"), 10, 100, window=8)
-    core.register("a")
-    core.register("b")
-    core.grant(0, 0.0)
-    core.ack("a", 0, 0.5)
-    core.ack("b", 0, 0.5)
+    core = _past_step_0(("a", "b"), 100, now=0.5)
     core.grant(8, 1.0)
     core.ack("a", 8, 2.0)
     core.ack("b", 3, 2.5)  # b is slow but alive
