@@ -35,8 +35,21 @@ F = TypeVar("F", bound=Callable[..., Any])
 
 def kernel(fn: F) -> F:
     """Compile ``fn`` in nopython mode, cached on disk, IEEE semantics (no fastmath: results equal
-    the reference arithmetic, so the distributed and in-process runs stay byte-identical)."""
-    return cast(F, numba.njit(cache=True, fastmath=False, nogil=True)(fn))
+    the reference arithmetic, so the distributed and in-process runs stay byte-identical).
+    ``error_model="numpy"``: a float division by zero gives inf or nan instead of raising (no
+    zero test before every division; no kernel divides by zero on purpose), the same bits otherwise."""
+    return cast(F, numba.njit(cache=True, fastmath=False, nogil=True, error_model="numpy")(fn))
+
+
+def specialization(fn: F, *args: Any) -> F:
+    """The compiled code of kernel ``fn`` for the types of ``args`` (compiled or loaded from the
+    cache now), callable without the dispatcher's type resolution of every call (~4 us for a named
+    tuple argument). Call it only with arguments of those types (the model's own arrays); ``fn``
+    itself when compilation is disabled (``NUMBA_DISABLE_JIT=1``)."""
+    if not is_compiled(fn):
+        return fn
+    disp = cast(Any, fn)
+    return cast(F, disp.compile(tuple(disp.typeof_pyval(a) for a in args)))
 
 
 def is_compiled(fn: Any) -> bool:

@@ -55,7 +55,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from skijump.compiled import kernel
+from skijump.compiled import kernel, specialization
 from skijump.errors import ConfigError
 from skijump.models.deck import Deck
 from skijump.models.states import CarrierState, WindSample
@@ -273,6 +273,8 @@ class Airwake:
         self.kernel = AirwakeKernel(sc, np.array([cfg.steady_x_m, cfg.steady_u_wod, cfg.steady_w_wod]),
                                     np.array([cfg.random_x_m, cfg.random_sigma_wod, cfg.random_tau_s]),
                                     self.free.table, np.ascontiguousarray(np.stack([g.table for g in self.rand])))
+        self._point, self._origin, self._R = np.empty(3), np.empty(3), np.empty((3, 3))
+        self._wind_components = specialization(wind_components, self.kernel, 0.0, self._point, self._R, self._origin)
 
     @classmethod
     def from_config(cls, cfg, deck: Deck, ship_speed: float, seed: int,
@@ -302,8 +304,8 @@ class Airwake:
 
     def wind(self, t: float, point_I, carrier: CarrierState) -> WindSample:
         """Air velocity (m/s, I, relative to the Earth) at point_I (m, I) at time t (s)."""
-        comps = wind_components(self.kernel, float(t), np.asarray(point_I, dtype=float), carrier.R_IS,
-                                np.asarray(carrier.position_I, dtype=float))
+        self._point[:], self._origin[:], self._R[:] = point_I, carrier.position_I, carrier.R_IS
+        comps = self._wind_components(self.kernel, float(t), self._point, self._R, self._origin)
         total = comps[0] + comps[1] + comps[2] + comps[3] + comps[4] + comps[5]
         return WindSample(t=float(t), total_I=total, components_I=dict(zip(COMPONENTS, comps, strict=True)))
 

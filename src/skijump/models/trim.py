@@ -29,7 +29,7 @@ import math
 import numpy as np
 from scipy.optimize import brentq, root
 
-from skijump.compiled import kernel
+from skijump.compiled import kernel, specialization
 from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, stage_at
 from skijump.models.aircraft.dynamics import P_RHO, rhs, work_size
@@ -114,12 +114,17 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     u = [flat - 0.5 * (nose.gz + main.gz), 0.0,
          nose.strut.static_stroke(W * (-xm) / (xn - xm)), main.strut.static_stroke((1.0 / n_main) * W * xn / (xn - xm)), 0.0]
 
-    R_IS, K, i_leg = np.asarray(frozen.R_IS, dtype=float), model.kernel, model.main_legs[0]
+    R_IS, K, i_leg = np.ascontiguousarray(frozen.R_IS, dtype=float), model.kernel, model.main_legs[0]
+    controls: dict[tuple[float, bool], np.ndarray] = {}  # the control array of each (throttle, holdback)
+    residual = specialization(holdback_residual, K, np.empty(5), float(x_start), R_IS, cs, wind, np.empty(4),
+                              i_leg, i_nose, i_main, np.empty(5))
 
     def resid(u, thr: float, with_holdback: bool):
-        ctl = model.controls(thr, stick_pitch, 0.0, with_holdback).array()
+        ctl = controls.get((thr, with_holdback))
+        if ctl is None:
+            ctl = controls[thr, with_holdback] = model.controls(thr, stick_pitch, 0.0, with_holdback).array()
         out = np.empty(5 if with_holdback else 4)
-        holdback_residual(K, np.asarray(u, dtype=float), x_start, R_IS, cs, wind, ctl, i_leg, i_nose, i_main, out)
+        residual(K, np.array(u, dtype=float), float(x_start), R_IS, cs, wind, ctl, i_leg, i_nose, i_main, out)
         return out
 
     def solve(u, thr: float):

@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 
+from skijump.compiled import specialization
 from skijump.models.aircraft import dynamics as dyn
 from skijump.models.aircraft import integration as integ
 from skijump.models.aircraft.dynamics import U_DA, U_DS, U_HOLDBACK, U_THROTTLE
@@ -39,8 +40,8 @@ class TakeoffDynamics:
                  aoa_hysteresis: float = math.radians(1.0), height_hysteresis: float = 0.1) -> None:
         self.model = model
         self.y = np.array(y0, dtype=float)
-        self.t = t0
-        self.anchors = np.asarray(anchors, dtype=float)
+        self.t = float(t0)
+        self.anchors = np.array(anchors, dtype=float)
         self.phase_code = integ.HOLDBACK
         self.ended = False
         self.aoa_hyst = aoa_hysteresis
@@ -49,6 +50,11 @@ class TakeoffDynamics:
         self._crossings = np.empty((2, 2))
         self._stage = np.empty(STAGE_WIDTH)
         self._u = np.empty(dyn.U_WIDTH)
+        self._wind = np.empty(3)
+        # the integrator's compiled code for these arrays (no type resolution at every step)
+        self._advance = specialization(integ.advance, model.kernel, self.y, self.t, 0.01, 1, np.empty(STAGE_WIDTH),
+                                       self._wind, self._u, self.anchors, self.phase_code, self.diag,
+                                       self._crossings, self._stage)
         self._weight = model.M * model.g
         self._throttle = 1.0
         self._h_max = -math.inf
@@ -97,9 +103,9 @@ class TakeoffDynamics:
         u[U_DS], u[U_DA] = model.surfaces(stick_pitch, stick_roll)
         u[U_HOLDBACK] = 1.0 if self.phase_code == integ.HOLDBACK else 0.0
         c = carrier_row(carrier)
-        wind = np.asarray(wind_I, dtype=float)
+        self._wind[:] = wind_I
         phase = self.phase_code
-        self.phase_code, low = integ.advance(model.kernel, self.y, self.t, dt, n, c, wind, u, self.anchors,
+        self.phase_code, low = self._advance(model.kernel, self.y, self.t, float(dt), n, c, self._wind, u, self.anchors,
                                              phase, self.diag, self._crossings, self._stage)
         if self.phase_code != phase:
             for k, kind, detail in ((integ.CROSS_ENTRY, "ramp_entry", "main axles at the ramp entry"),
