@@ -142,6 +142,9 @@ class Lso:
         self.pitch: list[float] = []
         self.heave: list[float] = []
         self.k_next = 0  # index of the next sample time k * ts
+        self._series: tuple[np.ndarray, ...] | None = None  # predictions from the record and fit now (_predicted)
+        self._stats_of = -1  # the record count self.stats were computed at
+        self._count = 0  # samples added so far
         if cfg.prehistory and carrier_motion is not None:
             for k in range(-self.n_win, 0):
                 c = carrier_motion.state(k * self.ts)
@@ -169,6 +172,18 @@ class Lso:
         self.heave.append(-float(c.position_I[2]))
         if len(self.pitch) > self.n_win:
             del self.pitch[0], self.heave[0]
+        self._series = None
+        self._count += 1
+
+    def _predicted(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(pitch, heave, pitch prediction-error std) of the next n samples after the record, from the
+        models fitted last. They change only with a new sample or a refit: kept until then, computed
+        for the longest n asked (an AR recursion's first n samples do not depend on how many follow)."""
+        if self._series is None or self._series[0].shape[0] < n:
+            self._series = (self.ar_pitch.predict(self.pitch, n), self.ar_heave.predict(self.heave, n),
+                            self.ar_pitch.error_std(n))
+        pp, hh, err = self._series
+        return pp[:n], hh[:n], err[:n]
 
     def _predict(self, t: float, t_run: float) -> tuple[float, float, float, float]:
         """(exit time, pitch, pitch rate, heave rate) predicted at t + t_run; keeps the predicted
@@ -176,8 +191,7 @@ class Lso:
         t_last = (self.k_next - 1) * self.ts
         tol = self.cfg.exit_time_tolerance_s
         n = max(3, math.ceil((t + t_run + tol - t_last) / self.ts) + 3)
-        pp = self.ar_pitch.predict(self.pitch, n)
-        hh = self.ar_heave.predict(self.heave, n)
+        pp, hh, err = self._predicted(n)
         tau = (t + t_run - t_last) / self.ts  # in samples after the last one (index 0 <-> tau 1)
         i = min(max(int(tau) - 1, 1), n - 3)
         f = tau - 1 - i
@@ -191,7 +205,7 @@ class Lso:
         # the exit window in the predicted series (index j <-> time t_last + (j + 1) ts)
         taus = tau + np.arange(-tol, tol + 1e-9, self.ts) / self.ts
         self.window_pitch = np.interp(taus - 1.0, np.arange(n), pp)
-        self.window_error = np.interp(taus - 1.0, np.arange(n), self.ar_pitch.error_std(n))
+        self.window_error = np.interp(taus - 1.0, np.arange(n), err)
         return t + t_run, float(pitch), float(rate), float(hrate)
 
     def step(self, t: float, carrier: CarrierState, ac: AircraftState) -> tuple[LaunchCommand, LsoStatus]:
@@ -211,12 +225,15 @@ class Lso:
                 self.ar_pitch.fit(self.pitch)
                 self.ar_heave.fit(self.heave)
                 self.t_fit = t
+                self._series = None
             # run from the c.m. (0.6 m ahead of the main axles: ~0.01 s on the predicted exit time)
             d = max(self.deck.lip_x - float(ac.position_S[0]), 0.0)
             t_run = math.sqrt(2.0 * d / c.run_acceleration_m_s2)
             self.pred = self._predict(t, t_run)
-            rec = np.asarray(self.pitch)
-            self.stats = (float(rec.mean()), 2.0 * float(rec.std())) if len(rec) else (math.nan, math.nan)
+            if self._stats_of != self._count:  # the record's statistics change with a new sample only
+                rec = np.asarray(self.pitch)
+                self.stats = (float(rec.mean()), 2.0 * float(rec.std())) if len(rec) else (math.nan, math.nan)
+                self._stats_of = self._count
             go, reason = self._decide(t, ac, pitch, roll, heave_rate, wod)
             if self.k_next != self.k_forecast:  # once per deck sample
                 self.window, self.k_forecast = self.forecast(t, t_run), self.k_next
@@ -249,7 +266,7 @@ class Lso:
         t_last = (self.k_next - 1) * self.ts
         tol = c.exit_time_tolerance_s
         n = max(3, math.ceil((t + horizon + t_run + tol - t_last) / self.ts) + 3)
-        pp, hh = self.ar_pitch.predict(self.pitch, n), self.ar_heave.predict(self.heave, n)
+        pp, hh, err = self._predicted(n)
         times = t_last + (np.arange(n) + 1.0) * self.ts  # time of predicted sample j
         mean, m = self.stats[0], c.pitch_margin * self.stats[1]  # as _decide's margin
         if c.policy == "safest":  # level and rising at the exit sample
@@ -257,7 +274,7 @@ class Lso:
             good = (lip_up >= 0.0) & (np.abs(pp - mean) <= m)
             half = 0
         else:
-            err = c.prediction_confidence * self.ar_pitch.error_std(n)
+            err = c.prediction_confidence * err
             good = (pp - err >= mean + m) if c.policy == "bow_up" else (pp + err <= mean - m)
             half = round(tol / self.ts)  # the whole exit window must hold
         releases = np.arange(0.0, horizon + 1e-9, self.ts)

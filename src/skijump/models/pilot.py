@@ -79,6 +79,9 @@ class Pilot:
         self.alpha_cmd = math.radians(cfg.aoa_command_deg)
         self.alpha_lim = math.radians(cfg.aoa_limit_deg)
         self.q_cmd = math.radians(cfg.pitch_rate_command_dps)
+        # the config's values used at every step, read once
+        self._delay, self._lag, self._k_phi, self._k_p = cfg.pull_delay_s, cfg.lag_s, cfg.k_phi, cfg.k_p
+        self._throttle = cfg.throttle
 
     @classmethod
     def from_config(cls, cfg) -> Pilot:
@@ -98,11 +101,10 @@ class Pilot:
         return min(u, self.trim + c.k_alpha * (self.alpha_lim - alpha) - c.k_q * q)
 
     def step(self, t: float, ac: AircraftState) -> PilotInput:
-        c = self.cfg
-        if ac.phase == "airborne" and not math.isfinite(self.t_exit):
+        airborne = ac.phase == "airborne"
+        if airborne and not math.isfinite(self.t_exit):
             self.t_exit = t
-        pull = math.isfinite(self.t_exit) and t >= self.t_exit + c.pull_delay_s - 1e-9
-        phi, p = float(ac.euler_I[0]), float(ac.omega_B[0])
+        pull = math.isfinite(self.t_exit) and t >= self.t_exit + self._delay - 1e-9
         if pull:
             u_cmd = self.pull_command(float(ac.euler_I[1]), float(ac.alpha), float(ac.omega_B[1]))
         else:
@@ -110,6 +112,10 @@ class Pilot:
         u_cmd = max(-1.0, min(1.0, u_cmd))
         dt = 0.0 if self.t_prev is None else t - self.t_prev
         self.t_prev = t
-        self.stick += (1.0 - math.exp(-dt / c.lag_s)) * (u_cmd - self.stick)
-        roll = max(-1.0, min(1.0, -c.k_phi * phi - c.k_p * p)) if ac.phase == "airborne" else 0.0
-        return PilotInput(t=t, stick_pitch=self.stick, stick_roll=roll, throttle=c.throttle, source="automatic")
+        self.stick += (1.0 - math.exp(-dt / self._lag)) * (u_cmd - self.stick)
+        if airborne:
+            phi, p = float(ac.euler_I[0]), float(ac.omega_B[0])
+            roll = max(-1.0, min(1.0, -self._k_phi * phi - self._k_p * p))
+        else:
+            roll = 0.0
+        return PilotInput(t, self.stick, roll, self._throttle, "automatic")

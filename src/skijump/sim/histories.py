@@ -7,6 +7,8 @@ Units: s, m, m/s, rad, N; frames as in the record fields.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from skijump.models.states import GEAR_NAMES, PHASES, AircraftState, CarrierState, GearState, PilotInput, WindSample
@@ -27,6 +29,11 @@ UNITS = {
     "wind_w_I": "m/s",
     **{f"{q}_{g}": u for g in GEAR_NAMES for q, u in (("stroke", "m"), ("tyre", "m"), ("normal", "N"), ("strut", "N"))},
 }
+
+
+def _norm(v: np.ndarray) -> float:
+    """|v| of a float vector, as ``numpy.linalg.norm`` computes it (sqrt of v.v: the same bits)."""
+    return math.sqrt(v.dot(v))
 
 
 class Histories:
@@ -50,8 +57,8 @@ class Histories:
         H["x_I"][k] = ac.position_I[0]
         H["height"][k] = ac.height_above_sea
         H["height_above_deck"][k] = ac.height_above_deck
-        H["speed_deck"][k] = float(np.linalg.norm(ac.velocity_S))
-        H["speed_I"][k] = float(np.linalg.norm(ac.velocity_I))
+        H["speed_deck"][k] = _norm(ac.velocity_S)
+        H["speed_I"][k] = _norm(ac.velocity_I)
         H["airspeed"][k] = ac.airspeed
         H["alpha"][k] = ac.alpha
         H["pitch"][k] = ac.euler_I[1]

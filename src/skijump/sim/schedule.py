@@ -54,31 +54,44 @@ def schedule(dt: float, observe: Callable[[int, StepOutputs], None], steppers: M
     last (``final``).
     """
     lead = steppers[next(st.node for st in STAGES if st.lead)]
-    nxt: dict[str, Any] = {}
-    for st in STAGES:
+    plans = [_Plan(st, steppers[st.node]) for st in STAGES]
+    stages, leads = [p for p in plans if not p.lead], [p for p in plans if p.lead]
+    nxt: list[Any] = [None] * len(STREAM_NAMES)
+    for st, p in zip(STAGES, plans, strict=True):
         if st.lead:
-            nxt.update(zip((s.name for s in st.outputs), steppers[st.node].initial(), strict=True))
+            p.put(nxt, steppers[st.node].initial())
     k = 0
     while True:
         t = k * dt
         final = lead.final
-        data: dict[str, Any] = dict.fromkeys(STREAM_NAMES)
-        data.update(nxt)
-        for st in STAGES:
-            if st.lead or (final and not st.on_final):
+        data = nxt  # the lead stages' outputs of step k, the other streams None until computed
+        for p in stages:
+            if final and not p.on_final:
                 continue
-            _put(data, st, steppers[st.node].step(t, *(data[i] for i in st.inputs)))
-        observe(k, StepOutputs(step=k, t=t, **data))
+            p.put(data, p.step(t, *[data[i] for i in p.inputs]))
+        observe(k, StepOutputs(k, t, *data))
         if final:
             return k
-        nxt = {}
-        for st in STAGES:
-            if st.lead:
-                _put(nxt, st, steppers[st.node].step(t, *(data[i] for i in st.inputs)))
+        nxt = [None] * len(STREAM_NAMES)
+        for p in leads:
+            p.put(nxt, p.step(t, *[data[i] for i in p.inputs]))
         k += 1
 
 
-def _put(data: dict[str, Any], st: Stage, out: Any) -> None:
-    """Store a stepper's result under its stage's output names."""
-    names = [s.name for s in st.outputs]
-    data.update(zip(names, out if len(names) > 1 else (out,), strict=True))
+class _Plan:
+    """One stage of the table bound to its stepper: its inputs and outputs as indices into a
+    step's data (a list in STREAM_NAMES order)."""
+
+    def __init__(self, st: Stage, stepper: Any) -> None:
+        self.step = stepper.step
+        self.lead, self.on_final = st.lead, st.on_final
+        self.inputs = tuple(STREAM_NAMES.index(i) for i in st.inputs)
+        self.outputs = tuple(STREAM_NAMES.index(s.name) for s in st.outputs)
+
+    def put(self, data: list[Any], out: Any) -> None:
+        """Store a stepper's result under its stage's outputs."""
+        if len(self.outputs) == 1:
+            data[self.outputs[0]] = out
+            return
+        for i, v in zip(self.outputs, out, strict=True):
+            data[i] = v
