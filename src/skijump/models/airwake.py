@@ -200,13 +200,13 @@ def free_air(K, t, p):
 
 
 @kernel
-def wind_components(K, t, p, R_IS, pos_I):
-    """The six components (rows, COMPONENTS order) of the wind in I at point p (I) and time t."""
+def wind_components(K, t, p, R_IS, pos_I, out):
+    """The six components of the wind in I at point p (I) and time t into the rows of ``out`` (7 x 3,
+    COMPONENTS order), and their sum, the total, into its last row."""
     s = K.scalars
     d = p - pos_I
     pS = R_IS.T @ d
     X = pS[0]
-    out = np.zeros((6, 3))
     for i in range(3):
         out[0, i] = s[W_NAT + i]
     out[1] = s[W_SCALE + 1] * free_air(K, t, p)
@@ -215,7 +215,8 @@ def wind_components(K, t, p, R_IS, pos_I):
         v = parts[k]
         for i in range(3):
             out[2 + k, i] = s[W_SCALE + 2 + k] * (R_IS[i, 0] * v[0] + R_IS[i, 1] * v[1] + R_IS[i, 2] * v[2])
-    return out
+    for i in range(3):
+        out[6, i] = out[0, i] + out[1, i] + out[2, i] + out[3, i] + out[4, i] + out[5, i]
 
 
 class Airwake:
@@ -274,7 +275,8 @@ class Airwake:
                                     np.array([cfg.random_x_m, cfg.random_sigma_wod, cfg.random_tau_s]),
                                     self.free.table, np.ascontiguousarray(np.stack([g.table for g in self.rand])))
         self._point, self._origin, self._R = np.empty(3), np.empty(3), np.empty((3, 3))
-        self._wind_components = specialization(wind_components, self.kernel, 0.0, self._point, self._R, self._origin)
+        self._wind_components = specialization(wind_components, self.kernel, 0.0, self._point, self._R, self._origin,
+                                               np.empty((7, 3)))
 
     @classmethod
     def from_config(cls, cfg, deck: Deck, ship_speed: float, seed: int,
@@ -305,9 +307,9 @@ class Airwake:
     def wind(self, t: float, point_I, carrier: CarrierState) -> WindSample:
         """Air velocity (m/s, I, relative to the Earth) at point_I (m, I) at time t (s)."""
         self._point[:], self._origin[:], self._R[:] = point_I, carrier.position_I, carrier.R_IS
-        comps = self._wind_components(self.kernel, float(t), self._point, self._R, self._origin)
-        total = comps[0] + comps[1] + comps[2] + comps[3] + comps[4] + comps[5]
-        return WindSample(t=float(t), total_I=total, components_I=dict(zip(COMPONENTS, comps, strict=True)))
+        out = np.empty((7, 3))
+        self._wind_components(self.kernel, float(t), self._point, self._R, self._origin, out)
+        return WindSample(float(t), out[6], dict(zip(COMPONENTS, out[:6], strict=True)))
 
     def wind_over_deck(self) -> float:
         """Mean wind over deck WOD (m/s): ship speed relative to the natural wind, horizontal."""
