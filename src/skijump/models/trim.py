@@ -119,17 +119,22 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     residual = specialization(holdback_residual, K, np.empty(5), float(x_start), R_IS, cs, wind, np.empty(4),
                               i_leg, i_nose, i_main, np.empty(5))
 
-    def resid(u, thr: float, with_holdback: bool):
+    u5 = np.empty(5)
+
+    def resid(v, e: float, thr: float, with_holdback: bool):
+        """The accelerations (holdback_residual) at the unknowns v[:4] and the stretch e."""
         ctl = controls.get((thr, with_holdback))
         if ctl is None:
             ctl = controls[thr, with_holdback] = model.controls(thr, stick_pitch, 0.0, with_holdback).array()
+        u5[:4] = v[:4]
+        u5[4] = e
         out = np.empty(5 if with_holdback else 4)
-        residual(K, np.array(u, dtype=float), float(x_start), R_IS, cs, wind, ctl, i_leg, i_nose, i_main, out)
+        residual(K, u5, float(x_start), R_IS, cs, wind, ctl, i_leg, i_nose, i_main, out)
         return out
 
     def solve(u, thr: float):
         """(solution, holdback engaged, converged) at throttle thr, starting from u."""
-        sol = root(lambda v: resid([*list(v), 0.0], thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
+        sol = root(lambda v: resid(v, 0.0, thr, False), u[:4], method="hybr", options={"xtol": 1e-13})
         u4 = list(sol.x)
         y = _state(model, [*u4, 0.0], x_start, frozen.R_IS, np.zeros(3))
         fx = model.derivatives(y, cs, wind, model.controls(thr, stick_pitch, 0.0, False))[3]
@@ -139,14 +144,14 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
             # n_main k_hb e, so e = M x''(e = 0) / (n_main k_hb) exactly; Powell's method then never
             # steps into e < 0, where the unilateral restraint is slack and the residual flat
             def stretch(v) -> float:
-                return max(model.M * resid([*list(v), 0.0], thr, True)[0] / (n_main * model.k_hb), 0.0)
+                return max(model.M * resid(v, 0.0, thr, True)[0] / (n_main * model.k_hb), 0.0)
 
-            sol = root(lambda v: resid([*list(v), stretch(v)], thr, True)[1:], u[:4], method="hybr",
+            sol = root(lambda v: resid(v, stretch(v), thr, True)[1:], u[:4], method="hybr",
                        options={"xtol": 1e-13})
             u_new = [*list(sol.x), stretch(sol.x)]
         else:
             u_new = [*u4, 0.0]
-        worst = max(abs(v) for v in resid(u_new, thr, hb))
+        worst = max(abs(v) for v in resid(u_new, u_new[4], thr, hb))
         # trimmed: every acceleration below 1e-6 (m/s^2, rad/s^2); Powell's method may stall at that
         # level near a strut's top-out stop (a kink) and report no progress although it is there
         return u_new, hb, worst <= RESIDUAL_TOL, worst, sol.message
