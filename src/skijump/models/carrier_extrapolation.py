@@ -57,19 +57,21 @@ def carrier_stages(c, dt, n_half):
         py = c[C_OMEGA + 1] * tau + 0.5 * c[C_DOMEGA + 1] * tau * tau
         pz = c[C_OMEGA + 2] * tau + 0.5 * c[C_DOMEGA + 2] * tau * tau
         th = math.sqrt(px * px + py * py + pz * pz)
-        E = np.eye(3)
+        # E = Exp(phi) (Rodrigues), its entries as scalars (no matrix allocated per stage)
+        e00, e01, e02, e10, e11, e12, e20, e21, e22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
         if th > 1e-12:
             kx, ky, kz = px / th, py / th, pz / th
             s, cth = math.sin(th), math.cos(th)
             v = 1.0 - cth
-            E[0, 0], E[0, 1], E[0, 2] = cth + kx * kx * v, kx * ky * v - kz * s, kx * kz * v + ky * s
-            E[1, 0], E[1, 1], E[1, 2] = ky * kx * v + kz * s, cth + ky * ky * v, ky * kz * v - kx * s
-            E[2, 0], E[2, 1], E[2, 2] = kz * kx * v - ky * s, kz * ky * v + kx * s, cth + kz * kz * v
+            e00, e01, e02 = cth + kx * kx * v, kx * ky * v - kz * s, kx * kz * v + ky * s
+            e10, e11, e12 = ky * kx * v + kz * s, cth + ky * ky * v, ky * kz * v - kx * s
+            e20, e21, e22 = kz * kx * v - ky * s, kz * ky * v + kx * s, cth + kz * kz * v
         row = out[j]
-        # R_SI(tau) = E^T R_SI(0)
+        # R_SI(tau) = E^T R_SI(0): row i of R_SI(tau) = sum_m E[m, i] R_SI(0)[m]
         for i in range(3):
+            a0, a1, a2 = (e00, e10, e20) if i == 0 else ((e01, e11, e21) if i == 1 else (e02, e12, e22))
             for k in range(3):
-                row[C_R + 3 * i + k] = E[0, i] * c[C_R + k] + E[1, i] * c[C_R + 3 + k] + E[2, i] * c[C_R + 6 + k]
+                row[C_R + 3 * i + k] = a0 * c[C_R + k] + a1 * c[C_R + 3 + k] + a2 * c[C_R + 6 + k]
         for i in range(3):
             row[C_OMEGA + i] = c[C_OMEGA + i] + c[C_DOMEGA + i] * tau
             row[C_DOMEGA + i] = c[C_DOMEGA + i]
