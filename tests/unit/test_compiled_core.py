@@ -8,13 +8,18 @@ itself changed (pilot, lift near stall, ground effect, tyres); the analytic test
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
-from skijump.compiled import is_compiled
-from skijump.models import aero, deck, gear
+import numpy as np
+
+from skijump.compiled import is_compiled, specialization
+from skijump.models import aero, airwake, carrier_extrapolation, deck, gear, trim
 from skijump.models.aircraft import dynamics, integration
+from skijump.models.frames import euler_to_matrix, rot_z
+from skijump.models.states import CarrierState
 from skijump.sim.scenario import load_scenario
-from skijump.sim.steppers import AircraftStepper, CarrierStepper
+from skijump.sim.steppers import AircraftStepper, CarrierStepper, World
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -32,3 +37,60 @@ def test_the_compiled_path_is_in_use():
     st.sim.advance(sc.sim.dt_s, CarrierStepper(sc).step(0.0), (0.0, 0.0, 0.0), 1.0, -0.6, 0.0, False)
     assert integration.advance.signatures and dynamics.rhs.signatures
     assert st.sim.y.tobytes() != y0.tobytes()  # the compiled step moved the state
+
+
+def test_models_call_the_specializations_of_their_kernels():
+    # the integrator, the wind and the trim residual are compiled, and the models hold their
+    # compiled code for their own arrays (not the dispatcher, not a Python function) ...
+    for fn in (airwake.wind_components, trim.holdback_residual, carrier_extrapolation.carrier_stages):
+        assert is_compiled(fn), fn
+    sc = load_scenario(ROOT / "scenarios" / "paper_sea_state_4.yaml")
+    st = AircraftStepper(sc)
+    assert not is_compiled(st.sim._advance) and st.sim._advance is not integration.advance
+    assert type(st.sim._advance).__name__ == "builtin_function_or_method"  # numba's compiled entry point
+    # ... which computes what the dispatcher computes, bit for bit
+    c = CarrierStepper(sc).step(0.0)
+    twin = AircraftStepper(sc)
+    for s in (st, twin):
+        s.sim.advance(sc.sim.dt_s, c, (1.0, 0.0, -0.5), 1.0, -0.6, 0.0, True)
+    y = twin.sim.y.copy()
+    args = (twin.sim.model.kernel, y, twin.sim.t, sc.sim.dt_s, 10, carrier_extrapolation.carrier_row(c),
+            np.array([1.0, 0.0, -0.5]), twin.sim._u, twin.sim.anchors, twin.sim.phase_code, np.empty_like(twin.sim.diag),
+            np.empty((2, 2)), np.empty(carrier_extrapolation.STAGE_WIDTH))
+    y_disp = y.copy()
+    assert specialization(integration.advance, *args)(*args) == integration.advance(args[0], y_disp, *args[2:])
+    assert y.tobytes() == y_disp.tobytes()
+    st.sim.advance(sc.sim.dt_s, c, (1.0, 0.0, -0.5), 1.0, -0.6, 0.0, True)
+    assert st.sim.y.tobytes() == y.tobytes()
+
+
+def test_carrier_stages_turn_with_a_constant_rate_exactly():
+    # constant yaw rate r about z_S, no angular acceleration: R_IS(tau) = R_IS(0) Rz(r tau), omega
+    # held, and the stage accelerations a_S = R_SI(tau) a_I (independent: frames' rotation matrices)
+    r, dt, n = 0.3, 0.01, 4
+    R0 = euler_to_matrix(0.02, -0.01, 0.4)
+    a_I = np.array([0.1, -0.2, 0.3])
+    c = carrier_extrapolation.carrier_row(CarrierState(
+        0.0, np.array([5.0, 0.0, -20.0]), np.array([12.0, 0.0, 0.1]), a_I, np.zeros(3), np.zeros(3),
+        np.array([0.0, 0.0, r]), np.zeros(3), R0))
+    rows = carrier_extrapolation.carrier_stages(c, dt, n)
+    C = carrier_extrapolation
+    for j in range(n + 1):
+        tau = dt * j / n
+        R_SI = (R0 @ rot_z(r * tau)).T
+        np.testing.assert_allclose(rows[j, C.C_R:C.C_R + 9].reshape(3, 3), R_SI, atol=1e-15)  # rounding
+        np.testing.assert_allclose(rows[j, C.C_OMEGA:C.C_OMEGA + 3], [0.0, 0.0, r], atol=0.0)
+        np.testing.assert_allclose(rows[j, C.C_ACC:C.C_ACC + 3], R_SI @ a_I, atol=1e-15)
+        assert math.isclose(rows[j, C.C_POS], 5.0 + 12.0 * tau + 0.5 * 0.1 * tau * tau, abs_tol=1e-13)
+
+
+def test_wind_total_is_the_sum_of_its_components_in_order():
+    # the kernel's total row is the components summed left to right (what a caller adding them gets)
+    sc = load_scenario(ROOT / "scenarios" / "paper_sea_state_4.yaml")
+    w = World(sc)
+    c = w.motion.state(1.0)
+    wind = w.airwake.wind(1.0, c.position_I + c.R_IS @ np.array([60.0, 0.0, -12.0]), c)
+    comps = [wind.components_I[name] for name in airwake.COMPONENTS]
+    total = comps[0] + comps[1] + comps[2] + comps[3] + comps[4] + comps[5]
+    assert total.tobytes() == np.asarray(wind.total_I).tobytes()
+    assert np.abs(total).max() > 0.0

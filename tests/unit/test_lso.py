@@ -164,3 +164,25 @@ def test_forecast_finds_the_next_window_of_the_known_deck_motion(policy, sign):
     assert st.window_opens_in_s == pytest.approx(first * 0.1, abs=0.1 + 1e-9)
     assert st.window_open_for_s == pytest.approx(length * 0.1, abs=0.2 + 1e-9)  # both ends, one sample each
     assert first > 0  # a window ahead, not one open now: the test checks the look-ahead
+
+
+def test_kept_predictions_and_statistics_equal_fresh_ones():
+    """The LSO keeps its predicted series and window statistics between deck samples and refits (they
+    change only then): at every step of a holdback they equal the ones computed afresh from the
+    record and the fitted models, bit for bit (an AR recursion's first n samples do not depend on
+    how many follow)."""
+    deck = Deck.from_config(DECK_SPEC.validate({}, "deck"))
+    motion = Sine()
+    cfg = SPEC.validate({"policy": "bow_up", "refit_period_s": 0.5}, "lso")
+    lso = Lso.from_config(cfg, deck, motion)
+    x0 = deck.start_x("long")
+    for k in range(301):  # 3 s on the holdback: 30 deck samples, 6 refits
+        t = k * 0.01
+        lso.step(t, motion.state(t), ac_state(t, "holdback", x0)._replace(ready=False))
+        for n in (5, 40, 200):  # shorter and longer than the steps' own predictions
+            pp, hh, err = lso._predicted(n)
+            assert pp.tobytes() == lso.ar_pitch.predict(lso.pitch, n).tobytes()
+            assert hh.tobytes() == lso.ar_heave.predict(lso.heave, n).tobytes()
+            assert err.tobytes() == lso.ar_pitch.error_std(n).tobytes()
+        rec = np.asarray(lso.pitch)
+        assert lso.stats == (float(rec.mean()), 2.0 * float(rec.std()))
