@@ -251,10 +251,9 @@ class CarrierMotion:
         """The carrier's motion at time t (s); a pure function of t, analytic derivatives."""
         v = np.empty(30)
         carrier_kinematics(self._re, self._im, self.omega, float(t), self.speed, self.cm_height_wl, v)
-        return CarrierState(t=float(t), position_I=v[K_POS:K_POS + 3], velocity_I=v[K_VEL:K_VEL + 3],
-                            acceleration_I=v[K_ACC:K_ACC + 3], euler=v[K_EULER:K_EULER + 3],
-                            euler_rate=v[K_RATE:K_RATE + 3], omega_S=v[K_OMEGA:K_OMEGA + 3],
-                            omega_dot_S=v[K_DOMEGA:K_DOMEGA + 3], R_IS=v[K_R:K_R + 9].reshape(3, 3))
+        return CarrierState(float(t), v[K_POS:K_POS + 3], v[K_VEL:K_VEL + 3], v[K_ACC:K_ACC + 3],
+                            v[K_EULER:K_EULER + 3], v[K_RATE:K_RATE + 3], v[K_OMEGA:K_OMEGA + 3],
+                            v[K_DOMEGA:K_DOMEGA + 3], v[K_R:K_R + 9].reshape(3, 3))
 
     # -- statistics of the realization ----------------------------------------------------------
 

@@ -139,6 +139,8 @@ class Lso:
         self.deck = deck
         self.ts = cfg.sample_period_s
         self.n_win = round(cfg.window_s / self.ts)
+        tol = cfg.exit_time_tolerance_s  # the exit window's sample offsets from the predicted exit
+        self._window_offsets = np.arange(-tol, tol + 1e-9, self.ts) / self.ts
         self.pitch: list[float] = []
         self.heave: list[float] = []
         self.k_next = 0  # index of the next sample time k * ts
@@ -203,9 +205,9 @@ class Lso:
 
         rate, hrate = rate_at(pp), rate_at(hh)
         # the exit window in the predicted series (index j <-> time t_last + (j + 1) ts)
-        taus = tau + np.arange(-tol, tol + 1e-9, self.ts) / self.ts
-        self.window_pitch = np.interp(taus - 1.0, np.arange(n), pp)
-        self.window_error = np.interp(taus - 1.0, np.arange(n), err)
+        at, index = (tau + self._window_offsets) - 1.0, np.arange(n)
+        self.window_pitch = np.interp(at, index, pp)
+        self.window_error = np.interp(at, index, err)
         return t + t_run, float(pitch), float(rate), float(hrate)
 
     def step(self, t: float, carrier: CarrierState, ac: AircraftState) -> tuple[LaunchCommand, LsoStatus]:

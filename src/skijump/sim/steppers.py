@@ -168,7 +168,8 @@ class AircraftStepper:
                                                          pilot.stick_roll, launch)
         self.t = t + dt
         self.k += 1
-        self.t_exit = next((e.t for e in events if e.kind == "ramp_exit"), self.t_exit)
+        if events:
+            self.t_exit = next((e.t for e in events if e.kind == "ramp_exit"), self.t_exit)
         if self.final:  # the run ends at this step: close it
             *extremes, end = self.sim.end_events(self.t)
             events = [*events, *extremes, end._replace(detail=self.end_reason())]

@@ -51,6 +51,7 @@ class TakeoffDynamics:
         self._stage = np.empty(STAGE_WIDTH)
         self._u = np.empty(dyn.U_WIDTH)
         self._wind = np.empty(3)
+        self._inner, self._inner_airborne = model.cfg.inner_step_s, model.cfg.inner_step_airborne_s
         # the integrator's compiled code for these arrays (no type resolution at every step)
         self._advance = specialization(integ.advance, model.kernel, self.y, self.t, 0.01, 1, np.empty(STAGE_WIDTH),
                                        self._wind, self._u, self.anchors, self.phase_code, self.diag,
@@ -90,8 +91,7 @@ class TakeoffDynamics:
                 stick_roll: float, launch: bool) -> tuple[AircraftState, GearState, list[Event]]:
         """Integrate t -> t + dt; returns the records at t + dt and the events found."""
         model = self.model
-        cfg = model.cfg
-        step = cfg.inner_step_airborne_s if self.phase_code == integ.AIRBORNE else cfg.inner_step_s
+        step = self._inner_airborne if self.phase_code == integ.AIRBORNE else self._inner
         n = max(1, math.ceil(dt / step - 1e-9))
         events: list[Event] = []
         if launch and self.phase_code == integ.HOLDBACK:
