@@ -56,13 +56,14 @@ def aircraft_state(t: float, phase: str, y: np.ndarray, stage: np.ndarray, diag:
     """The aircraft's record at t (``weight`` = M g, N, for the load factor)."""
     v = np.empty(V_WIDTH)
     derived(y, stage, diag, n_legs, v)
+    s = y[0:13].copy()  # position, velocity, quaternion, omega_B: one copy, its parts viewed
+    d = diag.item
+    # positional, in AircraftState's field order (t, phase, position_S, velocity_S, euler_S, position_I,
+    # velocity_I, euler_I, omega_B, airspeed, alpha, beta, flight_path, load_factor, heights, ready)
     return AircraftState(
-        t=t, phase=phase, position_S=y[0:3].copy(), velocity_S=y[3:6].copy(), euler_S=v[V_EULER_S:V_EULER_S + 3],
-        position_I=v[V_POS_I:V_POS_I + 3], velocity_I=v[V_VEL_I:V_VEL_I + 3], euler_I=v[V_EULER_I:V_EULER_I + 3],
-        omega_B=y[10:13].copy(), airspeed=float(diag[dyn.DG_V]), alpha=float(diag[dyn.DG_ALPHA]),
-        beta=float(diag[dyn.DG_BETA]), flight_path=float(v[V_GAMMA]),
-        load_factor=float(-diag[dyn.DG_F_B + 2] / weight), height_above_deck=float(v[V_H_DECK]),
-        height_above_sea=float(v[V_H_SEA]), ready=ready,
+        t, phase, s[0:3], s[3:6], v[V_EULER_S:V_EULER_S + 3], v[V_POS_I:V_POS_I + 3], v[V_VEL_I:V_VEL_I + 3],
+        v[V_EULER_I:V_EULER_I + 3], s[10:13], d(dyn.DG_V), d(dyn.DG_ALPHA), d(dyn.DG_BETA), v.item(V_GAMMA),
+        -d(dyn.DG_F_B + 2) / weight, v.item(V_H_DECK), v.item(V_H_SEA), ready,
     )
 
 
