@@ -30,7 +30,7 @@ import math
 import numpy as np
 from scipy.optimize import brentq, root
 
-from skijump.compiled import kernel
+from skijump.compiled import kernel, specialization
 from skijump.errors import SkijumpError
 from skijump.models.aircraft import Aircraft, stage_at
 from skijump.models.aircraft.dynamics import P_RHO, rhs, work_size
@@ -158,17 +158,26 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
     u = [flat - 0.5 * (nose.gz + main.gz), 0.0,
          *(legs[i].strut.static_stroke(share[legs[i].main]) for i in firsts), 0.0]
 
-    R_IS, K, i_leg = np.asarray(frozen.R_IS, dtype=float), model.kernel, model.main_legs[0]
+    R_IS, K, i_leg = np.ascontiguousarray(frozen.R_IS, dtype=float), model.kernel, model.main_legs[0]
+    controls: dict[tuple[float, bool], np.ndarray] = {}  # the control array of each (throttle, holdback)
+    unknowns = np.empty(m + 3)  # the unknowns and the stretch, as holdback_residual takes them
+    residual = specialization(holdback_residual, K, unknowns, float(x_start), R_IS, cs, wind, np.empty(4), i_leg,
+                              group, firsts, np.empty(m + 3))
 
-    def resid(u, thr: float, with_holdback: bool):
-        ctl = model.controls(thr, stick_pitch, 0.0, with_holdback).array()
+    def resid(v, e: float, thr: float, with_holdback: bool):
+        """The accelerations (holdback_residual) at the unknowns v[:m + 2] and the stretch e."""
+        ctl = controls.get((thr, with_holdback))
+        if ctl is None:
+            ctl = controls[thr, with_holdback] = model.controls(thr, stick_pitch, 0.0, with_holdback).array()
+        unknowns[:m + 2] = v[:m + 2]
+        unknowns[m + 2] = e
         out = np.empty(m + 3 if with_holdback else m + 2)
-        holdback_residual(K, np.asarray(u, dtype=float), x_start, R_IS, cs, wind, ctl, i_leg, group, firsts, out)
+        residual(K, unknowns, float(x_start), R_IS, cs, wind, ctl, i_leg, group, firsts, out)
         return out
 
     def solve(u, thr: float):
         """(solution, holdback engaged, converged) at throttle thr, starting from u."""
-        sol = root(lambda v: resid([*list(v), 0.0], thr, False), u[:m + 2], method="hybr", options={"xtol": 1e-13})
+        sol = root(lambda v: resid(v, 0.0, thr, False), u[:m + 2], method="hybr", options={"xtol": 1e-13})
         u4 = list(sol.x)
         y = _state(model, [*u4, 0.0], x_start, frozen.R_IS, np.zeros(3), group)
         fx = model.derivatives(y, cs, wind, model.controls(thr, stick_pitch, 0.0, False))[3]
@@ -178,14 +187,14 @@ def trim_holdback(model: Aircraft, x_start: float, carrier0: CarrierState, wind_
             # n_main k_hb e, so e = M x''(e = 0) / (n_main k_hb) exactly; Powell's method then never
             # steps into e < 0, where the unilateral restraint is slack and the residual flat
             def stretch(v) -> float:
-                return max(model.M * resid([*list(v), 0.0], thr, True)[0] / (n_main * model.k_hb), 0.0)
+                return max(model.M * resid(v, 0.0, thr, True)[0] / (n_main * model.k_hb), 0.0)
 
-            sol = root(lambda v: resid([*list(v), stretch(v)], thr, True)[1:], u[:m + 2], method="hybr",
+            sol = root(lambda v: resid(v, stretch(v), thr, True)[1:], u[:m + 2], method="hybr",
                        options={"xtol": 1e-13})
             u_new = [*list(sol.x), stretch(sol.x)]
         else:
             u_new = [*u4, 0.0]
-        worst = max(abs(v) for v in resid(u_new, thr, hb))
+        worst = max(abs(v) for v in resid(u_new, u_new[m + 2], thr, hb))
         # trimmed: every acceleration below 1e-6 (m/s^2, rad/s^2); Powell's method may stall at that
         # level near a strut's top-out stop (a kink) and report no progress although it is there
         return u_new, hb, worst <= RESIDUAL_TOL, worst, sol.message

@@ -8,6 +8,8 @@ each leg of the aircraft by name (``stroke_nose``, ``tyre_right_main``, ...; :da
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from skijump.models.states import PHASES, AircraftState, CarrierState, GearState, PilotInput, WindSample
@@ -29,6 +31,11 @@ UNITS = {
     "flight_path": "rad", "load_factor": "-", "stick_pitch": "-", "throttle": "-", "wind_u_I": "m/s",
     "wind_w_I": "m/s",
 }
+
+
+def _norm(v: np.ndarray) -> float:
+    """|v| of a float vector, as ``numpy.linalg.norm`` computes it (sqrt of v.v: the same bits)."""
+    return math.sqrt(v.dot(v))
 
 
 def leg_columns(legs: tuple[str, ...] | list[str]) -> list[str]:
@@ -71,8 +78,8 @@ class Histories:
         H["x_I"][k] = ac.position_I[0]
         H["height"][k] = ac.height_above_sea
         H["height_above_deck"][k] = ac.height_above_deck
-        H["speed_deck"][k] = float(np.linalg.norm(ac.velocity_S))
-        H["speed_I"][k] = float(np.linalg.norm(ac.velocity_I))
+        H["speed_deck"][k] = _norm(ac.velocity_S)
+        H["speed_I"][k] = _norm(ac.velocity_I)
         H["airspeed"][k] = ac.airspeed
         H["alpha"][k] = ac.alpha
         H["pitch"][k] = ac.euler_I[1]
