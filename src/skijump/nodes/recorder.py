@@ -41,7 +41,15 @@ from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LIVE_ENV, LiveView
-from skijump.record.steptable import AT_FINAL, DERIVED, PRODUCER, STREAMS, message_class
+from skijump.record.steptable import (
+    AT_FINAL,
+    BYTE_SEQUENCE_TYPES,
+    DERIVED,
+    PRODUCER,
+    RECORDED_TOPICS,
+    STREAMS,
+    message_class,
+)
 from skijump.sim.lockstep import NS_PER_S
 from skijump.sim.scenario import scenario_text
 
@@ -74,6 +82,16 @@ def publish_derived(pub: Any, topic: str, msg: Any) -> None:
     """Publish a derived standard message (:data:`ON_DEMAND`: only to a subscriber)."""
     if topic not in ON_DEMAND or pub.get_subscription_count():
         pub.publish(msg)
+
+
+def write_rclpy(bag: BagWriter, topic: str, time_ns: int, msg: Any) -> bytes:
+    """Record an rclpy message; returns the CDR bytes written. rosbags' encoder reads rclpy messages
+    directly (the same bytes as rclpy's serializer, padding zeroed: :meth:`BagWriter.write_message`),
+    except the array.array of byte sequences (Marker's texture and mesh data): markers go through
+    rclpy's serializer (:data:`BYTE_SEQUENCE_TYPES`)."""
+    if RECORDED_TOPICS[topic] in BYTE_SEQUENCE_TYPES:
+        return bag.write(topic, time_ns, serialize_message(msg))
+    return bag.write_message(topic, time_ns, msg)
 
 
 def stamp_ns(msg: Any) -> int:
@@ -145,8 +163,9 @@ class RecorderNode(LockstepNode):
         if self.live is not None:
             self.live.log(topic, time_ns, cdr)
 
-    def _write_cdr(self, topic: str, time_ns: int, cdr: bytes) -> None:
-        self.bag.write(topic, time_ns, cdr)
+    def _write_rclpy(self, topic: str, time_ns: int, msg: Any) -> None:
+        """Record an rclpy message (and serve it live)."""
+        cdr = write_rclpy(self.bag, topic, time_ns, msg)
         if self.live is not None:
             self.live.log(topic, time_ns, cdr)
 
@@ -155,8 +174,8 @@ class RecorderNode(LockstepNode):
         # the tick of step k as the in-process run records it (the clock's grants cover several
         # steps and carry the run id and tag), and /clock of step k, its time
         tick = Tick(step=step, time=time_msg(time_ns), dt=self.scenario.sim.dt_s, final=final)
-        self._write_cdr(topics.CLOCK, time_ns, serialize_message(Clock(clock=tick.time)))
-        self._write_cdr(topics.TICK, time_ns, serialize_message(tick))
+        self._write_rclpy(topics.CLOCK, time_ns, Clock(clock=tick.time))
+        self._write_rclpy(topics.TICK, time_ns, tick)
         for s in STREAMS:
             if not s.many:
                 msg = inputs[s.name]
@@ -174,7 +193,7 @@ class RecorderNode(LockstepNode):
         t = self.step_time(step)  # the records' time field; the standard messages are stamped t_k (ns)
         carrier, aircraft = carrier_from_msg(inputs["carrier"], t), aircraft_from_msg(inputs["aircraft"], t)
         for topic, msg in self.scene.messages(step, carrier, aircraft, final):
-            self._write_cdr(topic, time_ns, serialize_message(msg))
+            self._write_rclpy(topic, time_ns, msg)
             publish_derived(self.derived_pubs[topic], topic, msg)
         if final:
             self.on_close("done")

@@ -15,19 +15,18 @@ import json
 import os
 from pathlib import Path
 
-from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from skijump_interfaces.msg import Tick
 
 from skijump.errors import SkijumpError
 from skijump.nodes import topics
 from skijump.nodes.convert import stream_messages, time_msg
-from skijump.nodes.recorder import stamp_ns
+from skijump.nodes.recorder import stamp_ns, write_rclpy
 from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LiveView
-from skijump.record.steptable import BYTE_SEQUENCE_TYPES, RECORDED_TOPICS, STREAMS
+from skijump.record.steptable import STREAMS
 from skijump.sim.lockstep import dt_to_ns
 from skijump.sim.runner import RunResult, run
 from skijump.sim.scenario import scenario_text
@@ -112,11 +111,6 @@ class PendingBag:
 def _write_step(bag: BagWriter, out: StepOutputs, scenario: Config, scene: SceneStream, live: LiveView | None) -> None:
     """Write (and serve) one step's messages."""
     for topic, t_ns, msg in step_messages(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene):
-        # markers through rclpy's serializer: rosbags' encoder does not take the array.array
-        # of their byte sequences (Marker's texture and mesh data)
-        if RECORDED_TOPICS[topic] in BYTE_SEQUENCE_TYPES:
-            cdr = bag.write(topic, t_ns, serialize_message(msg))
-        else:
-            cdr = bag.write_message(topic, t_ns, msg)
+        cdr = write_rclpy(bag, topic, t_ns, msg)
         if live is not None:
             live.log(topic, t_ns, cdr)
