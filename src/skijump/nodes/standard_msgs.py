@@ -146,7 +146,7 @@ def _marker(t_ns: int, frame: str, ns: str, kind: int, points: list[Any], rgba: 
     m.pose.orientation.w = 1.0
     m.scale = Vector3(x=width, y=width, z=width)
     m.color = ColorRGBA(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3])
-    m.points = [_pt(p) for p in points]
+    m.points = [p if isinstance(p, Point) else _pt(p) for p in points]
     return m
 
 
@@ -194,7 +194,7 @@ def scene_markers(t_ns: int, deck: Deck, deck_width: float, length: float, span:
 
 
 def trace_marker(t_ns: int, points_I: list[Any]) -> MarkerArray:
-    """/scene/trace: the c.m.'s positions so far, in ``world_ned``."""
+    """/scene/trace: the c.m.'s positions so far, in ``world_ned`` (``Point`` messages are taken as they are)."""
     return MarkerArray(markers=[_marker(t_ns, WORLD_NED, "trace", Marker.LINE_STRIP, points_I, (1.0, 0.3, 0.2, 1.0), width=0.2)])
 
 
@@ -212,7 +212,7 @@ class SceneStream:
         self.sizes = scene_sizes(scenario)
         self.trace_steps = max(1, round(TRACE_PERIOD_S * NS_PER_S / dt_ns))
         self.dt_ns = dt_ns
-        self.trace: list[Any] = []
+        self.trace: list[Point] = []  # built once each: a run's trace messages repeat every earlier point
 
     def messages(self, step: int, carrier: CarrierState, aircraft: AircraftState, final: bool) -> list[tuple[str, Any]]:
         t_ns = step * self.dt_ns
@@ -222,6 +222,6 @@ class SceneStream:
         out += [(topics.TF, poses(t_ns, carrier, aircraft)), (topics.CARRIER_ODOM, carrier_odometry(t_ns, carrier)),
                 (topics.AIRCRAFT_ODOM, aircraft_odometry(t_ns, aircraft))]
         if step % self.trace_steps == 0 or final:
-            self.trace.append(aircraft.position_I)
+            self.trace.append(_pt(aircraft.position_I))
             out.append((topics.TRACE, trace_marker(t_ns, self.trace)))
         return out
