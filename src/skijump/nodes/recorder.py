@@ -84,14 +84,21 @@ def publish_derived(pub: Any, topic: str, msg: Any) -> None:
         pub.publish(msg)
 
 
-def write_rclpy(bag: BagWriter, topic: str, time_ns: int, msg: Any) -> bytes:
-    """Record an rclpy message; returns the CDR bytes written. rosbags' encoder reads rclpy messages
-    directly (the same bytes as rclpy's serializer, padding zeroed: :meth:`BagWriter.write_message`),
-    except the array.array of byte sequences (Marker's texture and mesh data): markers go through
-    rclpy's serializer (:data:`BYTE_SEQUENCE_TYPES`)."""
+def write_msg(bag: BagWriter, topic: str, time_ns: int, msg: Any) -> bytes:
+    """Record a rosbags or rclpy message; returns the CDR bytes written. rosbags' encoder reads both
+    (for an rclpy one the same bytes as rclpy's serializer, padding zeroed: :meth:`BagWriter.write_message`),
+    except the array.array of byte sequences (Marker's texture and mesh data): markers, rclpy ones
+    only, go through rclpy's serializer (:data:`BYTE_SEQUENCE_TYPES`)."""
     if RECORDED_TOPICS[topic] in BYTE_SEQUENCE_TYPES:
         return bag.write(topic, time_ns, serialize_message(msg))
     return bag.write_message(topic, time_ns, msg)
+
+
+def clock_messages(step: int, time_ns: int, dt_s: float, final: bool) -> list[tuple[str, Any]]:
+    """The first records of step ``step`` in every bag: /clock (the step's time) and its tick as one
+    step (the clock's grants cover several steps and carry the run id and tag)."""
+    stamp = time_msg(time_ns)
+    return [(topics.CLOCK, Clock(clock=stamp)), (topics.TICK, Tick(step=step, time=stamp, dt=dt_s, final=final))]
 
 
 def stamp_ns(msg: Any) -> int:
@@ -158,24 +165,15 @@ class RecorderNode(LockstepNode):
             self.fail(f"cannot write the bag {self.bag.path}: {exc.strerror or exc} (at step {step})")
 
     def _write(self, topic: str, time_ns: int, msg: Any) -> None:
-        """Record a rosbags message (and serve it live)."""
-        cdr = self.bag.write_message(topic, time_ns, msg)
-        if self.live is not None:
-            self.live.log(topic, time_ns, cdr)
-
-    def _write_rclpy(self, topic: str, time_ns: int, msg: Any) -> None:
-        """Record an rclpy message (and serve it live)."""
-        cdr = write_rclpy(self.bag, topic, time_ns, msg)
+        """Record a message (and serve it live)."""
+        cdr = write_msg(self.bag, topic, time_ns, msg)
         if self.live is not None:
             self.live.log(topic, time_ns, cdr)
 
     def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         write = self._write
-        # the tick of step k as the in-process run records it (the clock's grants cover several
-        # steps and carry the run id and tag), and /clock of step k, its time
-        tick = Tick(step=step, time=time_msg(time_ns), dt=self.scenario.sim.dt_s, final=final)
-        self._write_rclpy(topics.CLOCK, time_ns, Clock(clock=tick.time))
-        self._write_rclpy(topics.TICK, time_ns, tick)
+        for topic, msg in clock_messages(step, time_ns, self.scenario.sim.dt_s, final):
+            write(topic, time_ns, msg)
         for s in STREAMS:
             if not s.many:
                 msg = inputs[s.name]
@@ -193,7 +191,7 @@ class RecorderNode(LockstepNode):
         t = self.step_time(step)  # the records' time field; the standard messages are stamped t_k (ns)
         carrier, aircraft = carrier_from_msg(inputs["carrier"], t), aircraft_from_msg(inputs["aircraft"], t)
         for topic, msg in self.scene.messages(step, carrier, aircraft, final):
-            self._write_rclpy(topic, time_ns, msg)
+            write(topic, time_ns, msg)
             publish_derived(self.derived_pubs[topic], topic, msg)
         if final:
             self.on_close("done")

@@ -15,13 +15,9 @@ import json
 import os
 from pathlib import Path
 
-from rosgraph_msgs.msg import Clock
-from skijump_interfaces.msg import Tick
-
 from skijump.errors import SkijumpError
-from skijump.nodes import topics
-from skijump.nodes.convert import stream_messages, time_msg
-from skijump.nodes.recorder import stamp_ns, write_rclpy
+from skijump.nodes.convert import stream_messages
+from skijump.nodes.recorder import clock_messages, stamp_ns, write_msg
 from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
@@ -40,10 +36,7 @@ def step_messages(out: StepOutputs, dt_ns: int, dt_s: float, final: bool, scene:
     k = out.step
     t_ns = k * dt_ns
     data = out._asdict()
-    msgs: list[tuple[str, int, object]] = [
-        (topics.CLOCK, t_ns, Clock(clock=time_msg(t_ns))),
-        (topics.TICK, t_ns, Tick(step=k, time=time_msg(t_ns), dt=dt_s, final=final)),
-    ]
+    msgs: list[tuple[str, int, object]] = [(topic, t_ns, m) for topic, m in clock_messages(k, t_ns, dt_s, final)]
     for stream in STREAMS:
         msgs += [(stream.topic, stamp_ns(m), m) for m in stream_messages(stream, data[stream.name], k, data)]
     return msgs + [(topic, t_ns, m) for topic, m in scene.messages(k, out.carrier, out.aircraft, final)]
@@ -111,6 +104,6 @@ class PendingBag:
 def _write_step(bag: BagWriter, out: StepOutputs, scenario: Config, scene: SceneStream, live: LiveView | None) -> None:
     """Write (and serve) one step's messages."""
     for topic, t_ns, msg in step_messages(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene):
-        cdr = write_rclpy(bag, topic, t_ns, msg)
+        cdr = write_msg(bag, topic, t_ns, msg)
         if live is not None:
             live.log(topic, t_ns, cdr)
