@@ -388,10 +388,8 @@ class Tyre:
 class Leg:
     """One gear leg: strut axis and axle position in B, unsprung mass, strut and tyre."""
 
-    def __init__(self, name: str, cfg, side: float, main: bool, axle_x: float | None = None,
-                 role: str | None = None) -> None:
+    def __init__(self, name: str, cfg, side: float, main: bool, axle_x: float | None = None) -> None:
         self.name = name
-        self.role = role or ("main" if main else "nose")
         self.row = leg_row(cfg, side, main, axle_x)
         self.gx, self.gy, self.gz = (float(self.row[i]) for i in (L_GX, L_GY, L_GZ))
         self.ex, self.ey, self.ez = (float(self.row[i]) for i in (L_EX, L_EY, L_EZ))
@@ -411,16 +409,13 @@ class LandingGear:
 
     def __init__(self, legs: tuple[Leg, ...]) -> None:
         self.legs = legs
+        self.names = tuple(leg.name for leg in legs)
         self.rows = np.ascontiguousarray(np.vstack([leg.row for leg in legs]))
 
     @classmethod
     def from_config(cls, cfg) -> LandingGear:
-        return cls(tuple(Leg(leg.name, cfg.units[leg.unit], SIDES[leg.side], leg.role == "main", leg.axle_x_m,
-                             leg.role) for leg in cfg.legs))
-
-    @property
-    def names(self) -> tuple[str, ...]:
-        return tuple(leg.name for leg in self.legs)
+        return cls(tuple(Leg(leg.name, cfg.units[leg.unit], SIDES[leg.side], leg.role == "main", leg.axle_x_m)
+                         for leg in cfg.legs))
 
     @property
     def unsprung_mass(self) -> float:

@@ -65,10 +65,10 @@ class Output:
         for path, data in self.held or ():
             path.write_bytes(data)
 
+
 def gear_label(leg: str) -> str:
     """Legend of a leg by name: ``right_main`` -> "right main gear"."""
     return leg.replace("_", " ") + " gear"
-
 
 
 def _save(fig, path: Path, out: Output) -> Path:

@@ -38,6 +38,11 @@ def leg_columns(rows: Sequence[dict]) -> list[str]:
     return list(dict.fromkeys(c for r in rows for c in r if LEG_COLUMN.fullmatch(c)))
 
 
+def row_columns(rows: Sequence[dict]) -> list[str]:
+    """Every column of ``rows``: :data:`ALL_COLUMNS`, then the legs' (:func:`leg_columns`)."""
+    return [*ALL_COLUMNS, *leg_columns(rows)]
+
+
 def quantity(column: str) -> tuple[str, str]:
     """(quantity, unit) of a summary column for people."""
     m = LEG_COLUMN.fullmatch(column)
@@ -88,7 +93,7 @@ def write_summary(rows: list[dict], out: Path, legends: Sequence[str] | None = N
     (:func:`summary_markdown`, rounded)."""
     out.mkdir(parents=True, exist_ok=True)
     csv_path, md_path = out / "summary.csv", out / "summary.md"
-    columns = [*ALL_COLUMNS, *leg_columns(rows)]
+    columns = row_columns(rows)
     with csv_path.open("w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(columns)
@@ -110,7 +115,7 @@ def markdown_table(rows: list[dict], columns: Sequence[str] | None = None) -> st
     """The summary as a table a person reads: one line per quantity (its name, value and unit); one
     value column per run, side by side, headed by the run's label ("value" for a single run);
     ``columns`` by default :data:`ALL_COLUMNS` and the legs' (:func:`leg_columns`)."""
-    columns = [*ALL_COLUMNS, *leg_columns(rows)] if columns is None else columns
+    columns = row_columns(rows) if columns is None else columns
     heads = ["value"] if len(rows) == 1 else [str(r["run"]) for r in rows]
     lines = ["| quantity | " + " | ".join(heads) + " | unit |", "|---|" + "---:|" * len(heads) + "---|"]
     for c in columns:
