@@ -322,7 +322,7 @@ class ClockNode(Node):
         limit = self.cfg.discovery_timeout_s if core.done_step < 0 else self.cfg.timeout_s
         late = core.overdue(now, limit) if core.step >= 0 else []
         if late:
-            target = min(core.step, core.final_step)
+            target = core.awaited_step
             self._fail(f"participant(s) {', '.join(late)} did not acknowledge step {target} "
                        f"(t = {self._sim_s(target):.3f} s) within {limit:g} s")  # fmt: skip
             return

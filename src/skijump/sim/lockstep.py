@@ -100,9 +100,14 @@ class ClockCore:
         """The step every participant has done (-1: not step 0 yet)."""
         return min(self.acked.values(), default=-1)
 
+    @property
+    def awaited_step(self) -> int:
+        """The step every participant is to acknowledge: the latest grant (the final step at most)."""
+        return min(self.step, self.final_step)
+
     def pending(self) -> list[str]:
         """Participants that have not acknowledged the latest grant."""
-        target = min(self.step, self.final_step)
+        target = self.awaited_step
         return sorted(n for n in self.registered if self.acked[n] < target)
 
     def overdue(self, now: float, limit: float) -> list[str]:
