@@ -34,7 +34,7 @@ from std_srvs.srv import Trigger
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, proof, scenario_hash, verify
 from skijump.nodes.convert import time_msg
-from skijump.nodes.runtime import run_node
+from skijump.nodes.runtime import freeze_heap, run_node
 from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, ClockCore, Foreign, Pacer, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
@@ -88,6 +88,7 @@ class ClockNode(Node):
         expected = ", ".join(self.core.expected)
         keyed = "authenticated with the run key" if self.signer.key is not None else "without a run key (not authenticated)"
         self.get_logger().info(f"run {self.signer.run_id}, {keyed}; waiting for {len(self.core.expected)} participant(s): {expected}")
+        freeze_heap()
         self._publish_status()
 
     def _on_other_status(self, msg: ClockStatus) -> None:
