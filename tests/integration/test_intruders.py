@@ -232,7 +232,9 @@ node.create_subscription(ClockStatus, T.STATUS, status.append, T.STATUS_QOS)
 sent = 0
 while rclpy.ok() and sent < 20:
     rclpy.spin_once(node, timeout_sec=0.1)
-    if status and status[-1].state == ClockStatus.STATE_RUNNING:
+    # as the LSO console does, send once the LSO's subscription is matched (a volatile topic: what
+    # is sent before it is not delivered)
+    if status and status[-1].state == ClockStatus.STATE_RUNNING and pub.get_subscription_count():
         msg = LaunchCommand(step=0, action=LaunchCommand.ACTION_LAUNCH, source=LaunchCommand.SOURCE_HUMAN, reason="LSO console")
         pub.publish(sign_console(T.LSO_CONSOLE, msg, status[-1]))
         sent += 1
@@ -242,7 +244,8 @@ print(f"intruder: sent {sent} LAUNCH", flush=True)
 
 def test_a_console_without_the_run_key_cannot_launch(tmp_path: Path, domain_id: int) -> None:
     doc = scenario_document(Path(__file__).resolve().parents[2] / "scenarios" / "human_lso.yaml")
-    doc["sim"]["end_time_s"] = 3.0
+    # 5 s paced: the console sends its 20 messages over 2 s once it has joined the running run
+    doc["sim"]["end_time_s"] = 5.0
     scenario = write_scenario(tmp_path / "s.yaml", doc)
     run = Run(scenario, tmp_path / "out", domain_id)
     console = intruder(KEYLESS_CONSOLE, domain_id)  # no SKIJUMP_KEY_FILE in its environment

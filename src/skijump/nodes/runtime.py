@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import argparse
 import gc
+import os
 import signal
 import sys
+import threading
 from collections.abc import Callable
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 from skijump.errors import ConfigError, SkijumpError
 from skijump.params import Config
@@ -28,6 +30,12 @@ class ManagedNode(Protocol):
     def start(self) -> None: ...
 
     def close(self, reason: str) -> None: ...
+
+
+# wall time the ROS teardown (executor, node, context) gets once the node has closed, s: then the
+# process exits anyway with its code (the node's work, the bag included, is finished by then; a
+# teardown that hangs would otherwise hold the launcher until its end-of-run grace runs out)
+TEARDOWN_LIMIT_S = 5.0
 
 
 def freeze_heap() -> None:
@@ -81,6 +89,7 @@ def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], descr
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
     node: ManagedNode | None = None
+    executor = None
     code = 0
     try:
         node = factory(args, scenario)
@@ -107,6 +116,25 @@ def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], descr
     finally:
         sys.stdout.flush()
         sys.stderr.flush()
-        if rclpy.ok():
-            rclpy.try_shutdown()
+        _teardown(rclpy, executor, node, code)
     sys.exit(code)
+
+
+def _teardown(rclpy: Any, executor: Any, node: Any, code: int) -> None:
+    """Shut the executor down, destroy the node and the ROS context, within :data:`TEARDOWN_LIMIT_S`."""
+
+    def overdue() -> None:
+        print(f"warning: the ROS shutdown did not finish within {TEARDOWN_LIMIT_S:g} s; exiting", file=sys.stderr, flush=True)
+        sys.stdout.flush()
+        os._exit(code)
+
+    timer = threading.Timer(TEARDOWN_LIMIT_S, overdue)
+    timer.daemon = True
+    timer.start()
+    if executor is not None:
+        executor.shutdown()
+    if node is not None:
+        node.destroy_node()
+    if rclpy.ok():
+        rclpy.try_shutdown()
+    timer.cancel()
