@@ -17,10 +17,8 @@ Exit codes: 0 run complete; 1 a participant did not register or acknowledge in t
 from __future__ import annotations
 
 import argparse
-import os
 import resource
 import time
-from pathlib import Path
 from typing import Any
 
 from rclpy.clock import Clock, ClockType
@@ -344,13 +342,7 @@ def _factory(args: argparse.Namespace, scenario: Config) -> ClockNode:
     return ClockNode(args.name, scenario)
 
 
-# announces the clock's participant every 250 ms, so that ./skijump clock and the consoles find a running
-# clock within a fraction of a second (the file says why); a profile the caller chose is kept
-CLOCK_PROFILE = Path(__file__).resolve().parents[3] / "setup" / "fastdds_clock.xml"
-
-
 def main() -> None:
-    os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(CLOCK_PROFILE))
     run_node(_factory, "skijump lockstep clock node")
 
 

@@ -75,7 +75,7 @@ class LockstepNode(Node):
         self.signer = Signer(key_from_env())  # the run id comes with the registration reply
         self.instance = secrets.token_hex(8)
         self._early: list[Callable[[], None]] = []  # messages received before the registration reply
-        self._data_subs: list[tuple[str, str, Any]] = []  # (topic, message type, subscription) of every data input
+        self._data_inputs: list[tuple[str, str]] = []  # (topic, message type) of every data input
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
         self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
         self.create_subscription(ClockStatus, topics.STATUS, self._on_status, topics.STATUS_QOS)
@@ -160,7 +160,8 @@ class LockstepNode(Node):
             if self.until_registered(lambda: on_raw(data)):
                 handle(store.deserialize_cdr(data, msgtype))
 
-        self._data_subs.append((topic, msgtype, self.create_subscription(cls, topic, on_raw, topics.DATA_QOS, raw=True)))
+        self.create_subscription(cls, topic, on_raw, topics.DATA_QOS, raw=True)
+        self._data_inputs.append((topic, msgtype))
 
     def accept_input(self, name: str, topic: str, msg: Any, verified: bool = False) -> bool:
         """Hold ``msg`` as input ``name`` of its step, or drop it as foreign: an out-of-range
@@ -204,7 +205,6 @@ class LockstepNode(Node):
         if not self._register.wait_for_service(timeout_sec=limit):
             raise LockstepError(f"{self.participant}: no lockstep clock answered within {limit:g} s")
         self.warm_up()
-        self._await_publishers(time.monotonic() + limit, limit)
         freeze_heap()
         # A service reply can be lost while the client's reply reader is still being discovered
         # (rmw: "failed to send response"), or on a lossy link: ask again until the clock answers
@@ -244,24 +244,11 @@ class LockstepNode(Node):
         generates a type's decoder on first use and numba loads a converter's compiled code on its
         first call (0.2 s in the recorder), which would otherwise delay the run's first step."""
         store = typestore()
-        for topic, msgtype, _ in self._data_subs:
+        for topic, msgtype in self._data_inputs:
             msg = store.deserialize_cdr(serialize_message(message_class(msgtype)()), msgtype)
             name = _STREAM_OF_TOPIC.get(topic)
             if name in FROM_MSG:
                 FROM_MSG[name](msg, 0.0)
-
-    def _await_publishers(self, deadline: float, limit: float) -> None:
-        """Wait until every data input has a matched publisher, so that the run starts on a
-        connected graph: a late match (a participant discovered at its next announcement) would
-        stall the first steps."""
-        while True:
-            missing = [topic for topic, _, sub in self._data_subs if sub.get_publisher_count() == 0]
-            if not missing:
-                return
-            if time.monotonic() > deadline:
-                raise LockstepError(f"{self.participant}: no publisher of {', '.join(missing)} appeared within {limit:g} s "
-                                    "(is the node that publishes it running, on this ROS_DOMAIN_ID?)")  # fmt: skip
-            self.executor.spin_once(timeout_sec=0.05)  # type: ignore[union-attr]
 
     def fail(self, message: str) -> None:
         """End this node's part in a failed run: exit code 1, and ``message`` is the reason every

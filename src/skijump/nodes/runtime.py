@@ -32,6 +32,10 @@ class ManagedNode(Protocol):
     def close(self, reason: str) -> None: ...
 
 
+# the Fast DDS profile of a local run's nodes (each participant announces itself every 250 ms: the
+# file says why); a profile the caller chose (the network one) is kept
+LOCAL_PROFILE = Path(__file__).resolve().parents[3] / "setup" / "fastdds_local.xml"
+
 # wall time the ROS teardown (executor, node, context) gets once the node has closed, s: then the
 # process exits anyway with its code (the node's work, the bag included, is finished by then; a
 # teardown that hangs would otherwise hold the launcher until its end-of-run grace runs out)
@@ -85,6 +89,7 @@ def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], descr
     def on_signal(signum: int, _frame: object) -> None:
         got_signal.append(signum)
 
+    os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(LOCAL_PROFILE))
     rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)

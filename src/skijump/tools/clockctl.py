@@ -4,7 +4,7 @@ Talks to the clock's services (``/lockstep/pause``, ``/lockstep/resume``, ``/loc
 reads its ``/lockstep/status`` (transient local: the latest status arrives as soon as the reader
 matches), in the ROS domain given by ``--domain-id`` or ``$ROS_DOMAIN_ID``. Waits up to ``--timeout``
 (default 3 s) for the clock; during a run a command answers in well under a second, most of it
-process start-up and discovery (the clock announces itself every 250 ms: ``setup/fastdds_clock.xml``);
+process start-up and discovery (every node announces itself every 250 ms: ``setup/fastdds_local.xml``);
 ``./skijump bench clock`` prints the figures.
 """
 
