@@ -32,7 +32,7 @@ from std_srvs.srv import Trigger
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, proof, scenario_hash, verify
 from skijump.nodes.convert import time_msg
-from skijump.nodes.runtime import freeze_heap, run_node
+from skijump.nodes.runtime import Completion, freeze_heap, run_node
 from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, ClockCore, Foreign, Pacer, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
@@ -44,7 +44,7 @@ PROBE_S = 1.0  # wall time the clock listens at least for another run on its dom
 STATUS_LINGER_S = 1.0  # wall time the clock waits at its end for its last status to be acknowledged
 
 
-class ClockNode(Node):
+class ClockNode(Completion, Node):
     def __init__(self, name: str, scenario: Config) -> None:
         super().__init__(name)
         cfg = scenario.clock

@@ -33,7 +33,7 @@ from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
 from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages, time_msg
-from skijump.nodes.runtime import freeze_heap
+from skijump.nodes.runtime import Completion, freeze_heap
 from skijump.params import Config
 from skijump.record.bag import typestore
 from skijump.record.steptable import STREAM, STREAMS, Stage, message_class, stage
@@ -44,7 +44,7 @@ REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
 _STREAM_OF_TOPIC = {s.topic: s.name for s in STREAMS}
 
 
-class LockstepNode(Node):
+class LockstepNode(Completion, Node):
     """A ROS 2 node that takes part in the lockstep run under ``name``."""
 
     def __init__(self, name: str, scenario: Config) -> None:

@@ -16,16 +16,45 @@ import sys
 import threading
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, NoReturn, Protocol
 
 from skijump.errors import ConfigError, SkijumpError
 from skijump.params import Config
 from skijump.sim.scenario import load_scenario
 
 
+class Completion:
+    """A node's ``done`` flag as a future the spin loop waits on (:func:`run_node`): the executor
+    then handles event after event in its own loop, without a return to Python between two (~9 us
+    of the ~45 us of main-thread time an event costs), and still stops as soon as ``done`` is set."""
+
+    _finished: Any = None
+
+    @property
+    def finished(self) -> Any:
+        """An ``rclpy.task.Future`` done once ``done`` is set."""
+        if self._finished is None:
+            from rclpy.task import Future
+
+            self._finished = Future()
+        return self._finished
+
+    @property
+    def done(self) -> bool:
+        return bool(self.finished.done())
+
+    @done.setter
+    def done(self, value: bool) -> None:
+        if value and not self.finished.done():
+            self.finished.set_result(True)
+
+
 class ManagedNode(Protocol):
     done: bool
     exit_code: int
+
+    @property
+    def finished(self) -> Any: ...
 
     def start(self) -> None: ...
 
@@ -36,10 +65,10 @@ class ManagedNode(Protocol):
 # file says why); a profile the caller chose (the network one) is kept
 LOCAL_PROFILE = Path(__file__).resolve().parents[3] / "setup" / "fastdds_local.xml"
 
-# wall time the ROS teardown (executor, node, context) gets once the node has closed, s: then the
-# process exits anyway with its code (the node's work, the bag included, is finished by then; a
-# teardown that hangs would otherwise hold the launcher until its end-of-run grace runs out)
-TEARDOWN_LIMIT_S = 5.0
+# wall time the ROS teardown (node, context) gets once the node has closed, s: then the process
+# exits anyway with its code (the node's work, the bag included, is finished by then; a teardown
+# that hangs would otherwise hold the launcher until its grace runs out: 5 s after an interrupt)
+TEARDOWN_LIMIT_S = 3.0
 
 
 def freeze_heap() -> None:
@@ -101,8 +130,8 @@ def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], descr
         executor = EventsExecutor()
         executor.add_node(node)  # type: ignore[arg-type]
         node.start()
-        while not node.done and not got_signal:
-            executor.spin_once(timeout_sec=0.1)
+        while not node.done and not got_signal:  # a signal is seen within 0.1 s
+            executor.spin_until_future_complete(node.finished, timeout_sec=0.1)
         code = node.exit_code
         if got_signal:
             code = 128 + got_signal[0]
@@ -121,25 +150,28 @@ def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], descr
     finally:
         sys.stdout.flush()
         sys.stderr.flush()
-        _teardown(rclpy, executor, node, code)
-    sys.exit(code)
+    _teardown(rclpy, executor, node, code)
 
 
-def _teardown(rclpy: Any, executor: Any, node: Any, code: int) -> None:
-    """Shut the executor down, destroy the node and the ROS context, within :data:`TEARDOWN_LIMIT_S`."""
+def _teardown(rclpy: Any, executor: Any, node: Any, code: int) -> NoReturn:
+    """Shut the executor down, destroy the node and the ROS context (its DDS participant and
+    shared-memory files) within :data:`TEARDOWN_LIMIT_S`, then end the process without the
+    interpreter's finalization (the node's work is done and its output flushed; a hang while
+    Python destroys what is left would hold the launcher)."""
 
     def overdue() -> None:
         print(f"warning: the ROS shutdown did not finish within {TEARDOWN_LIMIT_S:g} s; exiting", file=sys.stderr, flush=True)
-        sys.stdout.flush()
         os._exit(code)
 
     timer = threading.Timer(TEARDOWN_LIMIT_S, overdue)
     timer.daemon = True
     timer.start()
     if executor is not None:
-        executor.shutdown()
+        executor.shutdown(timeout_sec=1.0)
     if node is not None:
         node.destroy_node()
-    if rclpy.ok():
-        rclpy.try_shutdown()
-    timer.cancel()
+    rclpy.try_shutdown()
+    rclpy.utilities.get_default_context().destroy()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
