@@ -70,6 +70,6 @@ def test_the_floor_of_the_default_scenario_runs_every_step(tmp_path: Path, domai
     assert "run complete: 200 steps" in res.stdout  # 2.0 s at 10 ms, all participants acknowledging each step
     assert "foreign" not in res.stdout  # every floor message is this run's, signed and in step
     for name in ("carrier", "airwake", "aircraft", "pilot", "lso", "recorder"):
-        m = re.search(rf"\[{name}\] \[INFO\] compute [0-9.]+ s in (\d+) steps", res.stdout)
+        m = re.search(rf"\[{name}\] \[INFO\] compute [0-9.]+ s \(on-step CPU [0-9.]+ s\) in (\d+) steps", res.stdout)
         assert m is not None and int(m.group(1)) == 201, name  # steps 0..200, the final tick included
     assert not (tmp_path / "out" / "bag").exists()  # the floor records nothing

@@ -63,6 +63,7 @@ class LockstepNode(Completion, Node):
         self.failure: str | None = None  # why the run failed, as this node learned it (see fail)
         self.end_requested = False  # set in on_step to make the next tick the final one
         self.compute_s = 0.0  # wall time spent in on_step (the model's share of the run)
+        self.compute_cpu_s = 0.0  # this thread's CPU time in on_step (wall less the time other processes had the core)
         self.foreign = Foreign()
         self._dt_ns = dt_to_ns(scenario.sim.dt_s)
         self._final_step = step_count(scenario.sim.end_time_s, self._dt_ns)
@@ -266,8 +267,9 @@ class LockstepNode(Completion, Node):
         steps = self.gate.last_step + 1
         usage = resource.getrusage(resource.RUSAGE_SELF)
         rss_mb = usage.ru_maxrss / 1024.0  # Linux: kB
-        self.get_logger().info(f"compute {self.compute_s:.3f} s in {steps} steps, process CPU {usage.ru_utime + usage.ru_stime:.2f} s "
-                               f"(start-up included), peak RSS {rss_mb:.0f} MB ({reason})")  # fmt: skip
+        cpu = usage.ru_utime + usage.ru_stime
+        self.get_logger().info(f"compute {self.compute_s:.3f} s (on-step CPU {self.compute_cpu_s:.2f} s) in {steps} steps, "
+                               f"process CPU {cpu:.2f} s (start-up included), peak RSS {rss_mb:.0f} MB ({reason})")  # fmt: skip
 
     def tick_problem(self, msg: Tick) -> str | None:
         """Why a tick (a grant) cannot be this run's (None if it can be)."""
@@ -296,9 +298,10 @@ class LockstepNode(Completion, Node):
             (step, final), inputs = gate.take()
             time_ns = step * self._dt_ns
             self._sim_time.clock_callback(ClockMsg(clock=time_msg(time_ns)))
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.thread_time()
             self.on_step(step, time_ns, inputs, final)
             self.compute_s += time.perf_counter() - t0
+            self.compute_cpu_s += time.thread_time() - c0
             if self.failure is not None:
                 return  # the step failed (fail was called): it is not acknowledged
             end_run = self.end_requested and not final and not gate.final_known

@@ -6,8 +6,9 @@ participants, topics, message types and dependency order), run distributed in th
 models cost nothing beside the messaging). Prints, from one run of each on this machine: the real-time factors, the share of the distributed
 wall time spent in the models (each node's wall time inside its step computation, publishing
 included, summed over the nodes on the critical path: an upper bound, since on 2 cores a node's
-step is also slowed by the others) versus messaging and waiting, and the messages recorded per
-second. The last two lines are ``distributed_over_floor=<ratio>`` and ``distributed_rtf=<factor>``.
+step is also slowed by the others; each node's CPU time inside its steps beside it, which leaves
+out the time other processes had its core) versus messaging and waiting, and the messages recorded
+per second. The last two lines are ``distributed_over_floor=<ratio>`` and ``distributed_rtf=<factor>``.
 """
 
 from __future__ import annotations
@@ -60,14 +61,15 @@ def main(args: argparse.Namespace, domain: int) -> int:
         floor_path.write_text(yaml.safe_dump(scenario_document(path, steps), sort_keys=False), encoding="utf-8")
         floor_steps, floor_wall, _ = _distributed(floor_path, load_scenario(floor_path), Path(tmp) / "floor", domain, floor=True)
         compute = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute ([0-9.]+) s", text)}
+        step_cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute .*on-step CPU ([0-9.]+) s", text)}
         rss = {n: float(m) for n, m in re.findall(r"\[(\w+)\] \[INFO\] compute .*peak RSS ([0-9.]+) MB", text)}
         cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] .*process CPU ([0-9.]+) s", text)}
         bag = open_bag(Path(tmp) / "dist" / "bag")
         n_msgs = sum(bag.counts.values())
     print(f"distributed_wall_s={dist_wall:.2f} (tick 0 to the last acknowledgement)")
     for name, c in sorted(compute.items()):
-        print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time), process CPU {cpu.get(name, 0.0):5.2f} s, "
-              f"peak RSS {rss.get(name, 0.0):.0f} MB")
+        print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time; CPU {step_cpu.get(name, 0.0):5.2f} s), "
+              f"process CPU {cpu.get(name, 0.0):5.2f} s, peak RSS {rss.get(name, 0.0):.0f} MB")
     print(f"  clock      process CPU {cpu.get('clock', 0.0):5.2f} s (process CPU times include start-up)")
     physics = sum(c for n, c in compute.items() if n != "recorder")
     # the carrier works a step ahead (off the critical path); airwake, pilot and LSO run side by side
