@@ -73,9 +73,10 @@ TEARDOWN_LIMIT_S = 3.0
 
 def freeze_heap() -> None:
     """Move everything the start-up created (modules, compiled code, the models) out of the garbage
-    collector's reach: its full passes during the run then scan only what the run allocates (in a
-    distributed run they took ~12 % of a node's run time; the lockstep floor runs ~15 % faster).
-    Called once per process, at the end of the start-up, before the run's first step."""
+    collector's reach: its full passes during the run then scan only what the run allocates (they
+    were 12.5 % of a floor node's profile samples; measured A/B, the floor no faster, the default
+    run 3.68 against 3.44x real time: docs/performance.md). Called once per process, at the end of
+    the start-up, before the run's first step."""
     gc.collect()
     gc.freeze()
 
