@@ -19,6 +19,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Event.msg"
   "msg/Tick.msg"
   "msg/StepAck.msg"
+  "msg/Bundle.msg"
   "msg/ClockStatus.msg"
   "srv/Register.srv"
   "srv/StepN.srv"

@@ -22,16 +22,20 @@ from skijump.sim.scenario import scenario_document, validate_scenario
 from skijump.tools.inprocess import run_in_process
 
 # An intruder that hears the run's ticks (so it knows the run id and the current step) and, for
-# every tick, forges what the issue's probes forged: a release event at 5 s, an acknowledgement in
-# the carrier's name asking to end the run, a tick of a second clock, and a launch command with an
-# out-of-range action for the next step. It cannot sign them: it has no run key.
+# every tick, forges what the issue's probes forged: a release event at 5 s (on its topic and in a
+# bundle of the aircraft's, as the recorder takes it), an acknowledgement in the carrier's name
+# asking to end the run, a tick of a second clock, and a launch command with an out-of-range action
+# for the next step. It cannot sign them: it has no run key.
 FORGER = r"""
 import sys, rclpy
-from skijump_interfaces.msg import Event, LaunchCommand, StepAck, Tick
+from rclpy.serialization import serialize_message
+from skijump_interfaces.msg import Bundle, Event, LaunchCommand, StepAck, Tick
 from skijump.nodes import topics as T
+from skijump.record.steptable import bundle_of
 rclpy.init()
 node = rclpy.create_node("intruder")
 ev = node.create_publisher(Event, T.EVENTS, T.DATA_QOS)
+bundle = node.create_publisher(Bundle, bundle_of(T.EVENTS), T.DATA_QOS)
 ack = node.create_publisher(StepAck, T.ACK, T.PROTOCOL_QOS)
 tick = node.create_publisher(Tick, T.TICK, T.PROTOCOL_QOS)
 cmd = node.create_publisher(LaunchCommand, T.LAUNCH_COMMAND, T.DATA_QOS)
@@ -43,6 +47,8 @@ def on_tick(t):
     e = Event(step=500, kind="release", value=5.0, detail="forged", run_id=t.run_id, auth=bogus)
     e.header.stamp.sec = 5
     ev.publish(e)
+    data = serialize_message(e)
+    bundle.publish(Bundle(topics=[T.EVENTS], sizes=[len(data)], data=data))
     ack.publish(StepAck(participant="carrier", step=t.step, end_run=True, run_id=t.run_id, auth=bogus))
     tick.publish(Tick(step=t.step + 3, time=t.time, dt=t.dt, run_id=t.run_id, auth=bogus))
     cmd.publish(LaunchCommand(step=t.step + 1, action=200, run_id=t.run_id, auth=bogus))

@@ -23,8 +23,7 @@ class AircraftNode(LockstepNode):
         self.stepper = AircraftStepper(scenario)
         self.use_stage("aircraft")
 
-    def start(self) -> None:
-        super().start()
+    def on_registered(self) -> None:
         self.publish_outputs(0, self.stepper.initial(), {})
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:

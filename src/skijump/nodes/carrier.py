@@ -22,8 +22,7 @@ class CarrierNode(LockstepNode):
         self.stepper = CarrierStepper(scenario)
         self.use_stage("carrier")
 
-    def start(self) -> None:
-        super().start()
+    def on_registered(self) -> None:
         self._publish(0)
 
     def _publish(self, step: int) -> None:

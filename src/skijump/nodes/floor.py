@@ -24,22 +24,25 @@ from skijump.nodes.participant import LockstepNode
 from skijump.nodes.recorder import DERIVED_QOS, publish_derived
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.params import Config
-from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAMS, message_class
+from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAMS, in_bundles, message_class
 
 
 @dataclass(frozen=True)
 class FloorStage:
     """One node kind's place in the exchange graph.
 
-    ``inputs``: (stream name, topic, message type, awaited at the final tick); ``outputs``: (topic,
+    ``inputs``: (stream name, topic, message type, awaited at the final tick, taken from bundles:
+    :func:`~skijump.record.steptable.in_bundles`); ``outputs``: (topic,
     message type, QoS) published each step. ``ahead``: outputs of step k+1 on tick k (and step 0
     right after registering, none on the final tick) instead of step k on tick k (none on the
-    final tick either, except with ``at_final``: the recorder's)."""
+    final tick either, except with ``at_final``: the recorder's). ``recorder``: the outputs are not
+    streams (the recorder's derived messages: not bundled)."""
 
-    inputs: tuple[tuple[str, str, str, bool], ...] = ()
+    inputs: tuple[tuple[str, str, str, bool, bool], ...] = ()
     outputs: tuple[tuple[str, str, Any], ...] = ()
     ahead: bool = False
     at_final: bool = False
+    recorder: bool = False
 
 
 # node kind -> its stage, from the step table (skijump.record.steptable): a stage's inputs and its
@@ -49,11 +52,12 @@ class FloorStage:
 # state (event_count 0 here).
 GRAPH: dict[str, FloorStage] = {
     "probe": FloorStage(),
-    **{st.node: FloorStage(inputs=tuple((n, STREAM[n].topic, STREAM[n].msgtype, False) for n in st.inputs),
+    **{st.node: FloorStage(inputs=tuple((n, STREAM[n].topic, STREAM[n].msgtype, False, in_bundles(n, False)) for n in st.inputs),
                       outputs=tuple((s.topic, s.msgtype, topics.DATA_QOS) for s in st.outputs if not s.many),
                       ahead=bool(st.lead) or not st.inputs) for st in STAGES},
-    "recorder": FloorStage(inputs=tuple((s.name, s.topic, s.msgtype, s.name in AT_FINAL) for s in STREAMS if not s.many),
-                      outputs=tuple((t, DERIVED[t], q) for t, q in DERIVED_QOS.items()), at_final=True),
+    "recorder": FloorStage(inputs=tuple((s.name, s.topic, s.msgtype, s.name in AT_FINAL, in_bundles(s.name, True))
+                                        for s in STREAMS if not s.many),
+                      outputs=tuple((t, DERIVED[t], q) for t, q in DERIVED_QOS.items()), at_final=True, recorder=True),
 }
 
 
@@ -61,12 +65,12 @@ class FloorNode(LockstepNode):
     def __init__(self, name: str, scenario: Config, kind: str) -> None:
         super().__init__(name, scenario)
         self.floor = GRAPH[kind]
-        for input_name, topic, msgtype, on_final in self.floor.inputs:
-            self.add_input(input_name, msgtype, topic, 0, on_final)
-        self.outputs = [(self.create_publisher(message_class(m), t, qos), message_class(m), t) for t, m, qos in self.floor.outputs]
+        for input_name, topic, msgtype, on_final, bundled in self.floor.inputs:
+            self.add_input(input_name, msgtype, topic, 0, on_final, bundled)
+        self.outputs = [(self.create_publisher(message_class(m), t, qos) if self.floor.recorder else self.create_output(t, m),
+                         message_class(m), t) for t, m, qos in self.floor.outputs]
 
-    def start(self) -> None:
-        super().start()
+    def on_registered(self) -> None:
         if self.floor.ahead:
             self._publish(0)
 

@@ -7,9 +7,15 @@ them; it implements :meth:`LockstepNode.on_step`, which publishes the step's out
 registers with the clock, runs each step the clock has granted as soon as every declared input
 for that step has arrived (messages carry their step index in a ``step`` field), calling
 ``on_step`` exactly once per step in order, and acknowledges every few steps
-(:func:`skijump.sim.lockstep.ack_due`). It exits when the final step is done (or passed, when a
-final grant lowered an earlier one), or with an error when the clock reports a failure or falls
-silent for longer than the scenario's clock timeout.
+(:func:`skijump.sim.lockstep.ack_due`). With each acknowledgement it also sends what it published
+since the last one as one ``Bundle`` on its stage's bundle topic
+(:func:`skijump.record.steptable.bundle_of`), for the readers that take its streams in bundles
+(:func:`skijump.record.steptable.in_bundles`: the recorder, and the readers of the carrier, which
+runs ahead): they take a participant's messages once per acknowledgement instead of once per
+output and step (docs/performance.md), and every step a participant acknowledged is on its way.
+It exits when the final step is done (or passed, when a final grant lowered an earlier one), or
+with an error when the clock reports a failure or falls silent for longer than the scenario's
+clock timeout.
 """
 
 from __future__ import annotations
@@ -26,7 +32,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock as ClockMsg
-from skijump_interfaces.msg import ClockStatus, StepAck, Tick
+from skijump_interfaces.msg import Bundle, ClockStatus, StepAck, Tick
 from skijump_interfaces.srv import Register
 
 from skijump.errors import LockstepError
@@ -36,12 +42,31 @@ from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages, time_
 from skijump.nodes.runtime import Completion, freeze_heap
 from skijump.params import Config
 from skijump.record.bag import typestore
-from skijump.record.steptable import STREAM, STREAMS, Stage, message_class, stage
+from skijump.record.bundle import MalformedBundle, pack, unpack
+from skijump.record.steptable import BUNDLE_TYPE, STREAM, STREAM_OF_TOPIC, Stage, bundle_of, in_bundles, message_class, stage
 from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, ack_due, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
 
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
-_STREAM_OF_TOPIC = {s.topic: s.name for s in STREAMS}
+
+
+class RecordedPublisher:
+    """The publisher of one of a stage's output streams: it signs each message, publishes its CDR
+    bytes and keeps them for the node's next bundle."""
+
+    def __init__(self, publisher: Any, topic: str, signer: Signer, pending: list[tuple[str, bytes]]) -> None:
+        self._pub = publisher
+        self._topic = topic
+        self._signer = signer
+        self._pending = pending
+
+    def publish(self, msg: Any) -> None:
+        data = serialize_message(self._signer.sign(self._topic, msg))
+        self._pub.publish(data)
+        self._pending.append((self._topic, data))
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._pub, name)
 
 
 class LockstepNode(Completion, Node):
@@ -77,6 +102,9 @@ class LockstepNode(Completion, Node):
         self.instance = secrets.token_hex(8)
         self._early: list[Callable[[], None]] = []  # messages received before the registration reply
         self._data_inputs: list[tuple[str, str]] = []  # (topic, message type) of every data input
+        self._pending: list[tuple[str, bytes]] = []  # (topic, CDR) published since the last bundle
+        self._bundle_pub: Any = None  # created with the first output stream
+        self._bundled: dict[str, dict[str, tuple[str, Callable[[Any], object]]]] = {}  # bundle topic -> topic -> (type, handler)
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
         self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
         self.create_subscription(ClockStatus, topics.STATUS, self._on_status, topics.STATUS_QOS)
@@ -116,10 +144,16 @@ class LockstepNode(Completion, Node):
         """Take the inputs and create the publishers of the step table's stage ``kind``."""
         self.stage = stage(kind)
         for name in self.stage.inputs:
-            self.add_input(name, STREAM[name].msgtype, STREAM[name].topic)
-        self._outputs = {s.name: self.create_publisher(message_class(s.msgtype), s.topic, topics.DATA_QOS)
-                         for s in self.stage.outputs}
+            self.add_input(name, STREAM[name].msgtype, STREAM[name].topic, bundled=in_bundles(name, recorder=False))
+        self._outputs = {s.name: self.create_output(s.topic, s.msgtype) for s in self.stage.outputs}
         return self.stage
+
+    def create_output(self, topic: str, msgtype: str) -> RecordedPublisher:
+        """The publisher of an output stream on ``topic`` (its messages also go out in this node's bundles)."""
+        if self._bundle_pub is None:
+            self._bundle_pub = super().create_publisher(Bundle, bundle_of(topic), topics.DATA_QOS)
+        pub = super().create_publisher(message_class(msgtype), topic, topics.DATA_QOS)
+        return RecordedPublisher(pub, topic, self.signer, self._pending)
 
     def publisher(self, stream: str) -> Any:
         """The publisher of one of the stage's output streams."""
@@ -140,16 +174,18 @@ class LockstepNode(Completion, Node):
             for m in stream_messages(s, data[s.name], step, data):
                 self._outputs[s.name].publish(m)
 
-    def add_input(self, name: str, msgtype: str, topic: str, lag: int = 0, on_final: bool = False) -> None:
+    def add_input(self, name: str, msgtype: str, topic: str, lag: int = 0, on_final: bool = False,
+                  bundled: bool = False) -> None:
         """Require, for step k, the message (of type ``msgtype``, "package/msg/Name") on ``topic``
-        whose ``step`` field is k - lag (at the final step only if ``on_final``)."""
+        whose ``step`` field is k - lag (at the final step only if ``on_final``); ``bundled``: take
+        it from its producer's bundles instead of the topic."""
         self.gate.declare(name, lag, on_final)
 
         def on_msg(msg: Any) -> None:
             if self.accept_input(name, topic, msg):
                 self._run_ready()
 
-        self.subscribe_raw(topic, msgtype, on_msg)
+        (self.subscribe_bundled if bundled else self.subscribe_raw)(topic, msgtype, on_msg)
 
     def subscribe_raw(self, topic: str, msgtype: str, handle: Callable[[Any], object]) -> None:
         """Subscribe to ``topic``, taking the serialized message and decoding it with rosbags (about
@@ -163,6 +199,45 @@ class LockstepNode(Completion, Node):
 
         self.create_subscription(cls, topic, on_raw, topics.DATA_QOS, raw=True)
         self._data_inputs.append((topic, msgtype))
+
+    def subscribe_bundled(self, topic: str, msgtype: str, handle: Callable[[Any], object]) -> None:
+        """Take the messages of a stream on ``topic`` from its producer's bundles, each decoded with
+        rosbags and handed to ``handle`` in publication order, once registered."""
+        where = bundle_of(topic)
+        if where not in self._bundled:
+            self._bundled[where] = {}
+            self.subscribe_raw(where, BUNDLE_TYPE, self._unbundler(where, self._bundled[where]))
+        self._bundled[where][topic] = (msgtype, handle)
+        self._data_inputs.append((topic, msgtype))
+
+    def _unbundler(self, where: str, handlers: dict[str, tuple[str, Callable[[Any], object]]]) -> Callable[[Any], None]:
+        store = typestore()
+
+        def on_bundle(bundle: Any) -> None:
+            try:
+                parts = unpack(bundle.topics, bundle.sizes.tolist(), bundle.data.tobytes())
+            except MalformedBundle as exc:
+                self.drop_foreign(where, f"a malformed bundle: {exc}")
+                return
+            for topic, part in parts:
+                if topic not in handlers:
+                    self.drop_foreign(where, f"a message for {topic}, which {where} does not carry")
+                    continue
+                msgtype, handle = handlers[topic]
+                try:
+                    msg = store.deserialize_cdr(part, msgtype)
+                except Exception as exc:  # rosbags raises several kinds on bytes that are not the type
+                    self.drop_foreign(where, f"a message for {topic} that is not a {msgtype} ({exc})")
+                    continue
+                handle(msg)
+
+        return on_bundle
+
+    def send_bundle(self) -> None:
+        """Send what this node published since its last bundle (if anything)."""
+        if self._pending:
+            self._bundle_pub.publish(Bundle(**pack(self._pending)))
+            self._pending.clear()
 
     def accept_input(self, name: str, topic: str, msg: Any, verified: bool = False) -> bool:
         """Hold ``msg`` as input ``name`` of its step, or drop it as foreign: an out-of-range
@@ -195,6 +270,11 @@ class LockstepNode(Completion, Node):
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         """Compute step ``step`` (sim time ``time_ns``) and publish its outputs."""
         raise NotImplementedError
+
+    def on_registered(self) -> None:
+        """Publish what comes before any tick (a lead or input-less stage's step-0 outputs): called
+        once registered, before the messages received meanwhile (a tick among them) are handled, so
+        that those outputs go out, and into the bundle, before anything of step 0 or later."""
 
     def on_close(self, reason: str) -> None:
         """Flush and release resources (the run ended, failed or was interrupted)."""
@@ -236,6 +316,7 @@ class LockstepNode(Completion, Node):
         self._registered = True
         self._last_heard = time.monotonic()
         self.get_logger().info("registered with the lockstep clock")
+        self.on_registered()
         early, self._early = self._early, []
         for handle in early:
             handle()
@@ -247,7 +328,7 @@ class LockstepNode(Completion, Node):
         store = typestore()
         for topic, msgtype in self._data_inputs:
             msg = store.deserialize_cdr(serialize_message(message_class(msgtype)()), msgtype)
-            name = _STREAM_OF_TOPIC.get(topic)
+            name = STREAM_OF_TOPIC.get(topic)
             if name in FROM_MSG:
                 FROM_MSG[name](msg, 0.0)
 
@@ -263,6 +344,7 @@ class LockstepNode(Completion, Node):
     def close(self, reason: str) -> None:
         if self.failure is not None:
             reason = f"failed: {self.failure}"
+        self.send_bundle()  # what was published since the last acknowledgement (a failed or interrupted run)
         self.on_close(reason)
         steps = self.gate.last_step + 1
         usage = resource.getrusage(resource.RUSAGE_SELF)
@@ -314,11 +396,15 @@ class LockstepNode(Completion, Node):
             # end: a node that works ahead, or one whose step was not final until it was told)
             if self._acked < gate.final_step:
                 self._acknowledge(gate.final_step, False)
-            # the process exits next: make sure the clock has the last acknowledgement first
-            self._ack.wait_for_all_acked(Duration(seconds=self.scenario.clock.timeout_s))
+            # the process exits next: make sure the clock has the last acknowledgement (and the
+            # bundled readers the last bundle) first
+            for pub in (self._ack, self._bundle_pub):
+                if pub is not None:
+                    pub.wait_for_all_acked(Duration(seconds=self.scenario.clock.timeout_s))
             self.done = True
 
     def _acknowledge(self, step: int, end_run: bool) -> None:
+        self.send_bundle()  # before the acknowledgement: what the clock is told is done is on its way
         self._ack.publish(StepAck(participant=self.participant, step=step, end_run=end_run))
         self._acked = step
 

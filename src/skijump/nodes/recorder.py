@@ -1,6 +1,8 @@
 """Recorder node: every topic of the run into a rosbag2 bag (``<out>/bag``), step by step.
 
-A lockstep participant like the others: it acknowledges step k only once it holds the tick and
+A lockstep participant like the others, which takes every stream from its producers' bundles (one
+per acknowledgement, :class:`~skijump.nodes.participant.LockstepNode`) rather than from its topic:
+it acknowledges step k only once it holds the tick and
 every stream of the step table present at step k (:mod:`skijump.record.steptable`; the events in
 the number the aircraft state announces), then writes /clock, the tick and the streams in the
 table's order with their sim times as log times, so the bag is complete and the same run after run. The bag is
@@ -117,7 +119,7 @@ class RecorderNode(LockstepNode):
         for s in STREAMS:
             if not s.many:
                 self.gate.declare(s.name, 0, s.name in AT_FINAL)
-            self.subscribe_raw(s.topic, s.msgtype, self._receiver(s.name, s.topic))
+            self.subscribe_bundled(s.topic, s.msgtype, self._receiver(s.name, s.topic))
         self.gate.extra = self._many_held
         self.scene = SceneStream(scenario, self._dt_ns)
         self.derived_pubs = {topic: self.create_publisher(message_class(DERIVED[topic]), topic, qos)

@@ -68,11 +68,29 @@ STAGES: tuple[Stage, ...] = (
 STREAMS: tuple[Stream, ...] = tuple(s for stage in STAGES for s in stage.outputs)
 STREAM_NAMES: tuple[str, ...] = tuple(s.name for s in STREAMS)
 STREAM: dict[str, Stream] = {s.name: s for s in STREAMS}
+STREAM_OF_TOPIC: dict[str, str] = {s.topic: s.name for s in STREAMS}
 PRODUCER: dict[str, Stage] = {s.name: stage for stage in STAGES for s in stage.outputs}
 # the streams present at the final step: the on_final stages' and the lead stages' (computed at N-1)
 AT_FINAL: frozenset[str] = frozenset(s.name for s in STREAMS if PRODUCER[s.name].on_final or PRODUCER[s.name].lead)
 
+
+
+def bundle_of(topic: str) -> str:
+    """The topic of the bundles that carry a stream's messages (on ``topic``): its producing
+    stage's, ``/bundle/<node kind>``."""
+    return topics.BUNDLE_PREFIX + PRODUCER[STREAM_OF_TOPIC[topic]].node
+
+
+def in_bundles(stream: str, recorder: bool) -> bool:
+    """Whether a reader takes ``stream`` from its producer's bundles (one per acknowledgement, every
+    8th step when free-running, every step when paced) rather than from its topic: the recorder
+    every stream (it is on no one's path); the others the streams of a stage without inputs (the
+    carrier's: it runs ahead to its grant, so its bundles come before they are needed)."""
+    return recorder or not PRODUCER[stream].inputs
+
+
 CLOCK_TYPE = "rosgraph_msgs/msg/Clock"
+BUNDLE_TYPE = _IF + "Bundle"
 TICK_TYPE = _IF + "Tick"
 # the standard messages derived from each step's deck and aircraft states (topic -> type, in the
 # order recorded after the streams; skijump.nodes.standard_msgs.SceneStream computes them)

@@ -16,6 +16,11 @@ RESUME = "/lockstep/resume"
 STEP = "/lockstep/step"
 CLOCK = "/clock"
 
+# what a participant published, for the readers that take it in bundles (the recorder; the
+# carrier's readers): one Bundle per acknowledgement, on its stage's topic
+# (skijump.record.steptable.bundle_of, in_bundles)
+BUNDLE_PREFIX = "/bundle/"
+
 # simulation data (the streams of the step table, skijump.record.steptable)
 DECK_STATE = "/carrier/deck_state"
 WIND = "/airwake/wind"
