@@ -6,6 +6,7 @@ a run key, so every lockstep and data message carries an HMAC tag (skijump.nodes
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 import threading
@@ -40,7 +41,9 @@ ack = node.create_publisher(StepAck, T.ACK, T.PROTOCOL_QOS)
 tick = node.create_publisher(Tick, T.TICK, T.PROTOCOL_QOS)
 cmd = node.create_publisher(LaunchCommand, T.LAUNCH_COMMAND, T.DATA_QOS)
 sent = [0]
+ended = [False]
 def on_tick(t):
+    ended[0] = ended[0] or t.final  # the run's last grant: nothing more to forge
     if t.run_id == "" or t.step < 5 or t.step % 5:
         return
     bogus = "0" * 64
@@ -54,7 +57,7 @@ def on_tick(t):
     cmd.publish(LaunchCommand(step=t.step + 1, action=200, run_id=t.run_id, auth=bogus))
     sent[0] += 1
 node.create_subscription(Tick, T.TICK, on_tick, T.PROTOCOL_QOS)
-while rclpy.ok() and sent[0] < 60:
+while rclpy.ok() and sent[0] < 60 and not ended[0]:
     rclpy.spin_once(node, timeout_sec=0.1)
 print(f"intruder: forged {4 * sent[0]} messages", flush=True)
 """
@@ -106,7 +109,7 @@ def test_forged_messages_without_the_key_change_nothing_and_are_counted(tmp_path
         forger.kill()
     text = res.stdout + res.stderr
     assert res.returncode == 0, text[-3000:]
-    assert "intruder: forged" in said, said
+    assert re.search(r"intruder: forged [1-9]\d* messages", said), said
     bag = open_bag(tmp_path / "out" / "bag")
     # the run ran to its end (the forged end_run was refused) and recorded exactly what the
     # in-process run records: no forged event (release stays at its own time), no action 200
