@@ -28,7 +28,7 @@ from skijump.tools.inprocess import run_in_process
 # asking to end the run, a tick of a second clock, and a launch command with an out-of-range action
 # for the next step. It cannot sign them: it has no run key.
 FORGER = r"""
-import sys, rclpy
+import sys, time, rclpy
 from rclpy.serialization import serialize_message
 from skijump_interfaces.msg import Bundle, Event, LaunchCommand, StepAck, Tick
 from skijump.nodes import topics as T
@@ -57,7 +57,8 @@ def on_tick(t):
     cmd.publish(LaunchCommand(step=t.step + 1, action=200, run_id=t.run_id, auth=bogus))
     sent[0] += 1
 node.create_subscription(Tick, T.TICK, on_tick, T.PROTOCOL_QOS)
-while rclpy.ok() and sent[0] < 60 and not ended[0]:
+deadline = time.monotonic() + 60.0  # a run that never starts: say so, rather than outwait the test
+while rclpy.ok() and sent[0] < 60 and not ended[0] and time.monotonic() < deadline:
     rclpy.spin_once(node, timeout_sec=0.1)
 print(f"intruder: forged {4 * sent[0]} messages", flush=True)
 """
