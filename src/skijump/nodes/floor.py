@@ -24,7 +24,7 @@ from skijump.nodes.participant import LockstepNode
 from skijump.nodes.recorder import DERIVED_QOS, publish_derived
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.params import Config
-from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAMS, in_bundles, message_class
+from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAM_OF_TOPIC, STREAMS, in_bundles, message_class
 
 
 @dataclass(frozen=True)
@@ -35,14 +35,13 @@ class FloorStage:
     :func:`~skijump.record.steptable.in_bundles`); ``outputs``: (topic,
     message type, QoS) published each step. ``ahead``: outputs of step k+1 on tick k (and step 0
     right after registering, none on the final tick) instead of step k on tick k (none on the
-    final tick either, except with ``at_final``: the recorder's). ``recorder``: the outputs are not
-    streams (the recorder's derived messages: not bundled)."""
+    final tick either, except with ``at_final``: the recorder's). Outputs that are streams go out in
+    bundles too (the recorder's derived messages do not)."""
 
     inputs: tuple[tuple[str, str, str, bool, bool], ...] = ()
     outputs: tuple[tuple[str, str, Any], ...] = ()
     ahead: bool = False
     at_final: bool = False
-    recorder: bool = False
 
 
 # node kind -> its stage, from the step table (skijump.record.steptable): a stage's inputs and its
@@ -57,7 +56,7 @@ GRAPH: dict[str, FloorStage] = {
                       ahead=bool(st.lead) or not st.inputs) for st in STAGES},
     "recorder": FloorStage(inputs=tuple((s.name, s.topic, s.msgtype, s.name in AT_FINAL, in_bundles(s.name, True))
                                         for s in STREAMS if not s.many),
-                      outputs=tuple((t, DERIVED[t], q) for t, q in DERIVED_QOS.items()), at_final=True, recorder=True),
+                      outputs=tuple((t, DERIVED[t], q) for t, q in DERIVED_QOS.items()), at_final=True),
 }
 
 
@@ -67,7 +66,7 @@ class FloorNode(LockstepNode):
         self.floor = GRAPH[kind]
         for input_name, topic, msgtype, on_final, bundled in self.floor.inputs:
             self.add_input(input_name, msgtype, topic, 0, on_final, bundled)
-        self.outputs = [(self.create_publisher(message_class(m), t, qos) if self.floor.recorder else self.create_output(t, m),
+        self.outputs = [(self.create_output(t, m) if t in STREAM_OF_TOPIC else self.create_publisher(message_class(m), t, qos),
                          message_class(m), t) for t, m, qos in self.floor.outputs]
 
     def on_registered(self) -> None:

@@ -50,23 +50,18 @@ from skijump.sim.scenario import scenario_text
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
 
 
-class RecordedPublisher:
+class RecordedPublisher(SignedPublisher):
     """The publisher of one of a stage's output streams: it signs each message, publishes its CDR
     bytes and keeps them for the node's next bundle."""
 
     def __init__(self, publisher: Any, topic: str, signer: Signer, pending: list[tuple[str, bytes]]) -> None:
-        self._pub = publisher
-        self._topic = topic
-        self._signer = signer
+        super().__init__(publisher, topic, signer)
         self._pending = pending
 
     def publish(self, msg: Any) -> None:
         data = serialize_message(self._signer.sign(self._topic, msg))
         self._pub.publish(data)
         self._pending.append((self._topic, data))
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self._pub, name)
 
 
 class LockstepNode(Completion, Node):

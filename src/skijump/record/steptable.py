@@ -74,7 +74,6 @@ PRODUCER: dict[str, Stage] = {s.name: stage for stage in STAGES for s in stage.o
 AT_FINAL: frozenset[str] = frozenset(s.name for s in STREAMS if PRODUCER[s.name].on_final or PRODUCER[s.name].lead)
 
 
-
 def bundle_of(topic: str) -> str:
     """The topic of the bundles that carry a stream's messages (on ``topic``): its producing
     stage's, ``/bundle/<node kind>``."""
