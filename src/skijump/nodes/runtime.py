@@ -9,6 +9,7 @@ Exit codes: 0 done, 1 error (reported on stderr without a traceback), 130 interr
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import gc
 import os
 import signal
@@ -69,6 +70,10 @@ LOCAL_PROFILE = Path(__file__).resolve().parents[3] / "setup" / "fastdds_local.x
 # exits anyway with its code (the node's work, the bag included, is finished by then; a teardown
 # that hangs would otherwise hold the launcher until its grace runs out: 5 s after an interrupt)
 TEARDOWN_LIMIT_S = 3.0
+# wall time after that limit before the backstop ends the process, s: faulthandler's own thread,
+# which runs while a blocked call holds the GIL (the limit's timer cannot), prints every thread's
+# stack (where the teardown hangs) and exits with code 1
+TEARDOWN_BACKSTOP_S = 2.0
 
 
 def freeze_heap() -> None:
@@ -158,7 +163,8 @@ def _teardown(rclpy: Any, executor: Any, node: Any, code: int) -> NoReturn:
     """Shut the executor down, destroy the node and the ROS context (its DDS participant and
     shared-memory files) within :data:`TEARDOWN_LIMIT_S`, then end the process without the
     interpreter's finalization (the node's work is done and its output flushed; a hang while
-    Python destroys what is left would hold the launcher)."""
+    Python destroys what is left would hold the launcher). A call that blocks holding the GIL
+    stops the limit's timer too: :data:`TEARDOWN_BACKSTOP_S` later faulthandler ends the process."""
 
     def overdue() -> None:
         print(f"warning: the ROS shutdown did not finish within {TEARDOWN_LIMIT_S:g} s; exiting", file=sys.stderr, flush=True)
@@ -167,6 +173,7 @@ def _teardown(rclpy: Any, executor: Any, node: Any, code: int) -> NoReturn:
     timer = threading.Timer(TEARDOWN_LIMIT_S, overdue)
     timer.daemon = True
     timer.start()
+    faulthandler.dump_traceback_later(TEARDOWN_LIMIT_S + TEARDOWN_BACKSTOP_S, exit=True)
     if executor is not None:
         executor.shutdown(timeout_sec=1.0)
     if node is not None:

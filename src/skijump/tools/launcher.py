@@ -313,8 +313,9 @@ class Launcher:
                 self._stop_all(signal.SIGINT)
                 if p is clock:
                     raise LaunchError(f"the run failed: clock {self._describe_exit(code)}{detail}")
+                when = "after the clock ended the run" if t_done is not None else "before the run ended"
                 raise LaunchError(
-                    f"node {p.name} {self._describe_exit(code)} before the run ended{detail}; "
+                    f"node {p.name} {self._describe_exit(code)} {when}{detail}; "
                     f"stopped {', '.join(q.name for q in others) or 'nothing else'}"
                 )
             if clock is not None and clock.returncode == 0 and t_done is None:
