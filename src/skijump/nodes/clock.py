@@ -17,7 +17,6 @@ Exit codes: 0 run complete; 1 a participant did not register or acknowledge in t
 from __future__ import annotations
 
 import argparse
-import resource
 import time
 from typing import Any
 
@@ -32,7 +31,7 @@ from std_srvs.srv import Trigger
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, proof, scenario_hash, verify
 from skijump.nodes.convert import time_msg
-from skijump.nodes.runtime import Completion, freeze_heap, run_node
+from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s, run_node
 from skijump.params import Config
 from skijump.sim.lockstep import NS_PER_S, ClockCore, Foreign, Pacer, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
@@ -60,6 +59,7 @@ class ClockNode(Completion, Node):
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._t_created = time.monotonic()
         self._t_start: float | None = None  # wall time of tick 0 (paced: where tick 0 was due on the schedule)
+        self._cpu_at_tick0 = 0.0  # process CPU when tick 0 went out, s
         self._pace_timer: Any = None
         self._counts = [0, 0]  # grants sent, acknowledgements received
         self._last_progress = 0.0
@@ -124,12 +124,16 @@ class ClockNode(Completion, Node):
 
     # -- services ---------------------------------------------------------------------------------
     def _on_register(self, req: Register.Request, resp: Register.Response) -> Register.Response:
+        again = req.participant in self.core.registered
         resp.accepted, resp.message = self._admit(req)
         resp.dt = self.core.dt_ns / NS_PER_S
         if resp.accepted:
             resp.run_id = self.signer.run_id
             key = self.signer.key
             resp.proof = proof(key, "accepted", resp.run_id, req.instance) if key is not None else ""
+            if again:  # the same process asked again: its reply was lost, or late (a busy machine)
+                self.get_logger().info(f"answered {req.participant}'s repeated registration request")
+                return resp
             self.get_logger().info(f"registered {req.participant} ({len(self.core.registered)}/{len(self.core.expected)})")
             self._advance()
         else:
@@ -248,6 +252,7 @@ class ClockNode(Completion, Node):
         self._counts[0] += 1
         if step == 0:
             self._t_start = now
+            self._cpu_at_tick0 = process_cpu_s()
             self.get_logger().info("all participants registered; starting")
         self.state = ClockStatus.STATE_RUNNING
         stamp = time_msg(self.core.time_ns(step))
@@ -264,10 +269,9 @@ class ClockNode(Completion, Node):
         if self.foreign.count:
             self.message += f", {self.foreign.count} foreign message(s) dropped"
         self._publish_status()
-        usage = resource.getrusage(resource.RUSAGE_SELF)
         grants, acks = self._counts
         self.get_logger().info(f"{self.message}, real-time factor {self._rtf():.2f}, {grants} grants and {acks} "
-                               f"acknowledgements, process CPU {usage.ru_utime + usage.ru_stime:.2f} s (start-up included)")  # fmt: skip
+                               f"acknowledgements, {cpu_line(self._cpu_at_tick0)}")  # fmt: skip
         self.done = True
 
     def _behind(self, now: float) -> str:

@@ -39,7 +39,7 @@ from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
 from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages, time_msg
-from skijump.nodes.runtime import Completion, freeze_heap
+from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s
 from skijump.params import Config
 from skijump.record.bag import typestore
 from skijump.record.bundle import MalformedBundle, pack, unpack
@@ -93,6 +93,7 @@ class LockstepNode(Completion, Node):
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
         self._last_heard = time.monotonic()
         self._registered = False
+        self._cpu_registered = 0.0  # process CPU at registration, s (start-up before it)
         self.signer = Signer(key_from_env())  # the run id comes with the registration reply
         self.instance = secrets.token_hex(8)
         self._early: list[Callable[[], None]] = []  # messages received before the registration reply
@@ -309,6 +310,7 @@ class LockstepNode(Completion, Node):
                                 "it is not this run's clock (another run on the domain, or another --key)")  # fmt: skip
         self.signer.run_id = reply.run_id
         self._registered = True
+        self._cpu_registered = process_cpu_s()
         self._last_heard = time.monotonic()
         self.get_logger().info("registered with the lockstep clock")
         self.on_registered()
@@ -342,11 +344,9 @@ class LockstepNode(Completion, Node):
         self.send_bundle()  # what was published since the last acknowledgement (a failed or interrupted run)
         self.on_close(reason)
         steps = self.gate.last_step + 1
-        usage = resource.getrusage(resource.RUSAGE_SELF)
-        rss_mb = usage.ru_maxrss / 1024.0  # Linux: kB
-        cpu = usage.ru_utime + usage.ru_stime
+        rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: kB
         self.get_logger().info(f"compute {self.compute_s:.3f} s (on-step CPU {self.compute_cpu_s:.2f} s) in {steps} steps, "
-                               f"process CPU {cpu:.2f} s (start-up included), peak RSS {rss_mb:.0f} MB ({reason})")  # fmt: skip
+                               f"{cpu_line(self._cpu_registered)}, peak RSS {rss_mb:.0f} MB ({reason})")  # fmt: skip
 
     def tick_problem(self, msg: Tick) -> str | None:
         """Why a tick (a grant) cannot be this run's (None if it can be)."""

@@ -12,6 +12,7 @@ import argparse
 import faulthandler
 import gc
 import os
+import resource
 import signal
 import sys
 import threading
@@ -20,6 +21,7 @@ from pathlib import Path
 from typing import Any, NoReturn, Protocol
 
 from skijump.errors import ConfigError, SkijumpError
+from skijump.nodes.exit_timer import exit_later
 from skijump.params import Config
 from skijump.sim.scenario import load_scenario
 
@@ -70,10 +72,23 @@ LOCAL_PROFILE = Path(__file__).resolve().parents[3] / "setup" / "fastdds_local.x
 # exits anyway with its code (the node's work, the bag included, is finished by then; a teardown
 # that hangs would otherwise hold the launcher until its grace runs out: 5 s after an interrupt)
 TEARDOWN_LIMIT_S = 3.0
-# wall time after that limit before the backstop ends the process, s: faulthandler's own thread,
-# which runs while a blocked call holds the GIL (the limit's timer cannot), prints every thread's
-# stack (where the teardown hangs) and exits with code 1
-TEARDOWN_BACKSTOP_S = 2.0
+# wall time after that limit before the backstop, s: a call blocked holding the GIL keeps the
+# limit's timer from running; then faulthandler prints every thread's stack (where it hangs), and
+# half of this later the C library's timer thread ends the process with its code (exit_timer)
+TEARDOWN_BACKSTOP_S = 1.0
+
+
+def process_cpu_s() -> float:
+    """CPU time of this process so far (user and system, every thread), s."""
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
+
+
+def cpu_line(since: float) -> str:
+    """The CPU part of a node's last line: the whole process's, and the part since ``since`` (its
+    CPU when the run began for it), which ``./skijump bench run`` adds up over the nodes."""
+    cpu = process_cpu_s()
+    return f"process CPU {cpu:.2f} s ({cpu - since:.2f} s of it in the run)"
 
 
 def freeze_heap() -> None:
@@ -164,7 +179,9 @@ def _teardown(rclpy: Any, executor: Any, node: Any, code: int) -> NoReturn:
     shared-memory files) within :data:`TEARDOWN_LIMIT_S`, then end the process without the
     interpreter's finalization (the node's work is done and its output flushed; a hang while
     Python destroys what is left would hold the launcher). A call that blocks holding the GIL
-    stops the limit's timer too: :data:`TEARDOWN_BACKSTOP_S` later faulthandler ends the process."""
+    stops the limit's timer too: :data:`TEARDOWN_BACKSTOP_S` later the stacks are printed and the
+    process ends with ``code`` all the same (:func:`skijump.nodes.exit_timer.exit_later`; where that
+    is not available, faulthandler ends it with code 1)."""
 
     def overdue() -> None:
         print(f"warning: the ROS shutdown did not finish within {TEARDOWN_LIMIT_S:g} s; exiting", file=sys.stderr, flush=True)
@@ -173,7 +190,8 @@ def _teardown(rclpy: Any, executor: Any, node: Any, code: int) -> NoReturn:
     timer = threading.Timer(TEARDOWN_LIMIT_S, overdue)
     timer.daemon = True
     timer.start()
-    faulthandler.dump_traceback_later(TEARDOWN_LIMIT_S + TEARDOWN_BACKSTOP_S, exit=True)
+    native = exit_later(TEARDOWN_LIMIT_S + 1.5 * TEARDOWN_BACKSTOP_S, code)
+    faulthandler.dump_traceback_later(TEARDOWN_LIMIT_S + TEARDOWN_BACKSTOP_S, exit=not native)
     if executor is not None:
         executor.shutdown(timeout_sec=1.0)
     if node is not None:

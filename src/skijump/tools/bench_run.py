@@ -8,12 +8,16 @@ wall time spent in the models (each node's wall time inside its step computation
 included, summed over the nodes on the critical path: an upper bound, since on 2 cores a node's
 step is also slowed by the others; each node's CPU time inside its steps beside it, which leaves
 out the time other processes had its core) versus messaging and waiting, and the messages recorded
-per second. The last two lines are ``distributed_over_floor=<ratio>`` and ``distributed_rtf=<factor>``.
+per second, and for the run and its floor the CPU of every node a step (from its registration to
+its exit; the clock's from tick 0) with the real-time factor that CPU allows on this machine's
+cores (``*_cpu_bound_rtf``: the bound were every core busy all the time). The last two lines are
+``distributed_over_floor=<ratio>`` and ``distributed_rtf=<factor>``.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import resource
 import tempfile
@@ -30,16 +34,27 @@ from skijump.tools.inprocess import run_in_process
 from skijump.tools.launcher import Launcher
 
 
-def _distributed(path: Path, scenario: Config, out: Path, domain: int, floor: bool) -> tuple[int, float, str]:
+def _distributed(path: Path, scenario: Config, out: Path, domain: int, floor: bool) -> tuple[int, float, float, str]:
     """Launch the scenario (or its floor); the steps run, the clock's wall time from tick 0 to the
-    last acknowledgement, s, and everything the nodes printed."""
+    last acknowledgement, s, the CPU time of every node in the run (start-up left out), s, and
+    everything the nodes printed."""
     tee = Capture()
     Launcher(path, scenario, out, domain, stream=tee, floor=floor).run()  # type: ignore[arg-type]
     text = "".join(tee.lines)
     m = re.search(r"run complete: (\d+) steps, sim ([0-9.]+) s, wall ([0-9.]+) s", text)
     if m is None:
         raise RuntimeError("the clock did not report the run:\n" + text[-2000:])
-    return int(m.group(1)), float(m.group(3)), text
+    run_cpu = sum(float(c) for c in re.findall(r"process CPU [0-9.]+ s \(([0-9.]+) s of it in the run\)", text))
+    return int(m.group(1)), float(m.group(3)), run_cpu, text
+
+
+def _cpu_figures(label: str, steps: int, cpu_s: float, dt_s: float) -> str:
+    """CPU a step over all nodes, and the real-time factor that CPU allows on this machine's cores
+    (were every core busy all the time: no real-time factor above it is possible)."""
+    cores = len(os.sched_getaffinity(0))
+    per_step = cpu_s / max(steps, 1)
+    return (f"{label}_cpu_ms_per_step={per_step * 1e3:.2f}  {label}_cpu_bound_rtf={cores * dt_s / per_step:.2f} "
+            f"(all nodes' CPU from registration to exit over {cores} cores)")
 
 
 def main(args: argparse.Namespace, domain: int) -> int:
@@ -54,23 +69,23 @@ def main(args: argparse.Namespace, domain: int) -> int:
         print(f"in_process_wall_s={inproc_wall:.2f}  in_process_rtf={sim_s / inproc_wall:.2f}  "
               f"in_process_peak_rss_mb={resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0:.0f}")
 
-        dist_steps, dist_wall, text = _distributed(path, scenario, Path(tmp) / "dist", domain, floor=False)
+        dist_steps, dist_wall, dist_cpu, text = _distributed(path, scenario, Path(tmp) / "dist", domain, floor=False)
         # the floor runs as many steps as the run did (its nodes never end a run early)
         floor_path = Path(tmp) / "floor.yaml"
         steps = [("sim.end_time_s", dist_steps * scenario.sim.dt_s)]
         floor_path.write_text(yaml.safe_dump(scenario_document(path, steps), sort_keys=False), encoding="utf-8")
-        floor_steps, floor_wall, _ = _distributed(floor_path, load_scenario(floor_path), Path(tmp) / "floor", domain, floor=True)
+        floor_steps, floor_wall, floor_cpu, _ = _distributed(floor_path, load_scenario(floor_path), Path(tmp) / "floor", domain, floor=True)
         compute = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute ([0-9.]+) s", text)}
         step_cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute .*on-step CPU ([0-9.]+) s", text)}
         rss = {n: float(m) for n, m in re.findall(r"\[(\w+)\] \[INFO\] compute .*peak RSS ([0-9.]+) MB", text)}
-        cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] .*process CPU ([0-9.]+) s", text)}
+        cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] .*process CPU [0-9.]+ s \(([0-9.]+) s of it in the run", text)}
         bag = open_bag(Path(tmp) / "dist" / "bag")
         n_msgs = sum(bag.counts.values())
     print(f"distributed_wall_s={dist_wall:.2f} (tick 0 to the last acknowledgement)")
     for name, c in sorted(compute.items()):
         print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time; CPU {step_cpu.get(name, 0.0):5.2f} s), "
-              f"process CPU {cpu.get(name, 0.0):5.2f} s, peak RSS {rss.get(name, 0.0):.0f} MB")
-    print(f"  clock      process CPU {cpu.get('clock', 0.0):5.2f} s (process CPU times include start-up)")
+              f"CPU in the run {cpu.get(name, 0.0):5.2f} s, peak RSS {rss.get(name, 0.0):.0f} MB")
+    print(f"  clock      CPU in the run {cpu.get('clock', 0.0):5.2f} s (a node's CPU since it registered; the clock's since tick 0)")
     physics = sum(c for n, c in compute.items() if n != "recorder")
     # the carrier works a step ahead (off the critical path); airwake, pilot and LSO run side by side
     critical = compute.get("aircraft", 0.0) + max(compute.get("airwake", 0.0), compute.get("pilot", 0.0), compute.get("lso", 0.0))
@@ -82,6 +97,8 @@ def main(args: argparse.Namespace, domain: int) -> int:
     # per step: a run that ends early (a wheel in the sea) has fewer steps than its floor
     floor_rtf = floor_steps * scenario.sim.dt_s / floor_wall
     print(f"floor_wall_s={floor_wall:.2f}  floor_rtf={floor_rtf:.2f}  ({floor_steps} steps of the same graph, no model compute)")
+    print(_cpu_figures("distributed", dist_steps, dist_cpu, scenario.sim.dt_s))
+    print(_cpu_figures("floor", floor_steps, floor_cpu, scenario.sim.dt_s))
     print(f"distributed_over_floor={(dist_steps * scenario.sim.dt_s / dist_wall) / floor_rtf:.2f}")
     print(f"distributed_rtf={sim_s / dist_wall:.2f}")
     return 0
