@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from skijump.errors import LockstepError
-from skijump.sim.lockstep import ACK_EVERY, ClockCore, Pacer, StepGate, ack_due, dt_to_ns, step_count
+from skijump.record import qos
+from skijump.sim.lockstep import ACK_EVERY, GRANT_WINDOW, ClockCore, Pacer, StepGate, ack_due, dt_to_ns, step_count
 
 
 def test_step_times_are_exact_multiples_of_the_step() -> None:
@@ -180,9 +181,10 @@ def test_a_final_grant_lowers_the_grant_and_ends_a_node_that_passed_it() -> None
 
 
 def test_acknowledgements_every_few_steps_and_at_the_grant() -> None:
-    due = [k for k in range(40) if ack_due(k, granted=39, final=False, end_run=False)]
-    assert due[0] == 0 and due[-1] == 39 and all(b - a <= ACK_EVERY for a, b in zip(due, due[1:], strict=False))
-    assert len(due) <= 2 + 40 // ACK_EVERY  # a few, not one a step
+    n = 5 * ACK_EVERY  # a grant several acknowledgement periods ahead
+    due = [k for k in range(n) if ack_due(k, granted=n - 1, final=False, end_run=False)]
+    assert due[0] == 0 and due[-1] == n - 1 and all(b - a <= ACK_EVERY for a, b in zip(due, due[1:], strict=False))
+    assert len(due) <= 2 + n // ACK_EVERY  # a few, not one a step
     assert ack_due(13, granted=13, final=False, end_run=False)  # caught up with the grant: says so
     assert ack_due(14, granted=40, final=True, end_run=False) and ack_due(14, granted=40, final=False, end_run=True)
 
@@ -240,3 +242,9 @@ def test_the_ticks_due_at_a_time_are_those_whose_deadline_passed() -> None:
     assert pacer.due_through(pacer.due(7)) == 7  # a timer firing at a deadline finds that tick due
     assert pacer.due_through(pacer.due(7) - 1e-4) == 6
     assert pacer.due_through(5.25) == 26  # 0.25 s late: ticks 2..26 are all due (caught up at once)
+
+
+def test_a_data_topic_keeps_every_step_a_reader_may_not_have_taken_yet() -> None:
+    # a producer runs at most GRANT_WINDOW steps beyond the step its slowest reader has done, so up
+    # to GRANT_WINDOW + 1 of its samples are not taken yet: a shallower history would overwrite one
+    assert qos.DATA.depth >= GRANT_WINDOW + 1

@@ -25,8 +25,8 @@ def _profile(spec: qos.QosSpec) -> QoSProfile:
 # Profiles (values and reasons: skijump.record.qos, docs/topics.md). Lockstep control and simulation
 # data are reliable and transient-local, so that a reader matched a little after a writer's first
 # sample still gets it (discovery is per endpoint); the clock grants at most
-# skijump.sim.lockstep.GRANT_WINDOW (32) steps beyond the slowest participant, so a data topic holds
-# at most 33 steps a reader has not taken (depth 64), and grants and acknowledgements are cumulative.
+# skijump.sim.lockstep.GRANT_WINDOW (128) steps beyond the slowest participant, so a data topic holds
+# at most 129 steps a reader has not taken (depth 256), and grants and acknowledgements are cumulative.
 PROTOCOL_QOS = _profile(qos.PROTOCOL)
 DATA_QOS = _profile(qos.DATA)
 CLOCK_QOS = _profile(qos.CLOCK)  # /clock as rclpy's time source expects it (it reads best effort, depth 1)

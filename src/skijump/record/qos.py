@@ -36,8 +36,9 @@ class QosSpec(NamedTuple):
 
 # the lockstep handshake (see docs/topics.md for why each is what it is)
 PROTOCOL = QosSpec("reliable", "transient_local", 16)
-# simulation data between participants
-DATA = QosSpec("reliable", "transient_local", 64)
+# simulation data between participants: twice the grant window (skijump.sim.lockstep.GRANT_WINDOW),
+# so a writer never overwrites a sample a reader has not taken (at most the window + 1 steps)
+DATA = QosSpec("reliable", "transient_local", 256)
 # /clock as rclpy's time source expects it
 CLOCK = QosSpec("reliable", "volatile", 1)
 # human inputs and status for displays: latest value wins

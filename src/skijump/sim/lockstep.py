@@ -51,12 +51,15 @@ def step_count(end_time_s: float, dt_ns: int) -> int:
 
 
 # steps the clock grants beyond the step every participant has done: how far the fastest may run
-# ahead of the slowest (each held input waits at most this long; the data topics keep 64 samples)
-GRANT_WINDOW = 32
-# a participant acknowledges every ACK_EVERY-th step (and its first, final and granted steps): the
-# clock's grants then advance by about this much each, one grant and a few acknowledgements every
-# ACK_EVERY steps instead of a tick to and an acknowledgement from every participant each step
-ACK_EVERY = 8
+# ahead of the slowest (each held input waits at most this long; the data topics keep twice as many
+# samples, skijump.record.qos.DATA); two acknowledgement periods, so a grant seldom runs out
+GRANT_WINDOW = 128
+# a participant acknowledges every ACK_EVERY-th step (and its first, final and granted steps), and
+# sends its bundle with each acknowledgement: the clock's grants then advance by about this much
+# each, one grant, a few acknowledgements and a bundle per participant every ACK_EVERY steps instead
+# of a tick to and an acknowledgement from every participant each step (the cadence measured best
+# in docs/performance.md: 8 steps gave a real-time factor ~20 % lower, 128 no better)
+ACK_EVERY = 64
 
 
 @dataclass
