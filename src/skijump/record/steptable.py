@@ -82,7 +82,7 @@ def bundle_of(topic: str) -> str:
 
 def in_bundles(stream: str, recorder: bool) -> bool:
     """Whether a reader takes ``stream`` from its producer's bundles (one per acknowledgement, every
-    8th step when free-running, every step when paced) rather than from its topic: the recorder
+    64th step when free-running, every step when paced) rather than from its topic: the recorder
     every stream (it is on no one's path); the others the streams of a stage without inputs (the
     carrier's: it runs ahead to its grant, so its bundles come before they are needed)."""
     return recorder or not PRODUCER[stream].inputs
