@@ -189,6 +189,23 @@ def test_acknowledgements_every_few_steps_and_at_the_grant() -> None:
     assert ack_due(14, granted=40, final=True, end_run=False) and ack_due(14, granted=40, final=False, end_run=True)
 
 
+def test_a_slow_participant_acknowledges_before_the_clock_takes_it_for_a_stuck_one() -> None:
+    # one step every 0.7 s of wall time, far below its grant and the step cadence: only the time
+    # since its last acknowledgement makes it acknowledge, often enough that it is never overdue
+    timeout, t_step = 2.0, 0.7
+    core = _past_step_0(("slow",), 1000, window=GRANT_WINDOW, now=0.0)
+    core.grant(GRANT_WINDOW, 0.0)
+    acked_at, acks = 0.0, 0
+    for k in range(1, 40):
+        now = k * t_step
+        assert core.overdue(now, timeout) == [], (k, now)
+        if ack_due(k, GRANT_WINDOW, False, False, now - acked_at, timeout):
+            core.ack("slow", k, now)
+            acked_at, acks = now, acks + 1
+    assert acks == 39  # 0.7 s >= a quarter of the 2 s timeout: every step
+    assert not ack_due(5, GRANT_WINDOW, False, False, quiet_s=0.49, timeout_s=2.0)  # mid-period and recent
+
+
 def test_a_repeated_registration_is_accepted_even_after_the_start() -> None:
     """A participant whose reply was lost asks again; it must not be turned away."""
     core = ClockCore(("a", "b"), 10, 5)

@@ -89,6 +89,8 @@ class LockstepNode(Completion, Node):
         self._final_step = step_count(scenario.sim.end_time_s, self._dt_ns)
         self.gate = StepGate(self._final_step)
         self._acked = -1  # the last step acknowledged
+        self._acked_at = time.monotonic()  # when (wall, monotonic s)
+        self._timeout_s = scenario.clock.timeout_s
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._silence_limit = 3.0 * scenario.clock.timeout_s + scenario.clock.discovery_timeout_s
         self._last_heard = time.monotonic()
@@ -384,7 +386,7 @@ class LockstepNode(Completion, Node):
             end_run = self.end_requested and not final and not gate.final_known
             if end_run:
                 gate.end_at(step + 1)  # this node knows at once; the clock tells the others
-            if ack_due(step, gate.granted, final, end_run):
+            if ack_due(step, gate.granted, final, end_run, time.monotonic() - self._acked_at, self._timeout_s):
                 self._acknowledge(step, end_run)
         if gate.finished and not self.done:
             # the final step is done, or was passed before the final grant lowered it (an early
@@ -401,7 +403,7 @@ class LockstepNode(Completion, Node):
     def _acknowledge(self, step: int, end_run: bool) -> None:
         self.send_bundle()  # before the acknowledgement: what the clock is told is done is on its way
         self._ack.publish(StepAck(participant=self.participant, step=step, end_run=end_run))
-        self._acked = step
+        self._acked, self._acked_at = step, time.monotonic()
 
     def _on_status(self, msg: ClockStatus) -> None:
         if not self._registered:

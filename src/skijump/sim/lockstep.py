@@ -11,8 +11,9 @@ Protocol (carried over ROS 2 by ``skijump.nodes.clock`` and ``skijump.nodes.part
    for step k (each message carries its step): the data dependencies of the step table alone order
    the computation, so within a grant a node steps as soon as its inputs are there, and the results
    are the same whatever the grant. It acknowledges (cumulatively: "every step up to k done") its
-   first step, every ``ACK_EVERY``-th step, the step at its grant, its final step and a step after
-   which it asks to end the run.
+   first step, every ``ACK_EVERY``-th step, the step at its grant, its final step, a step after
+   which it asks to end the run, and a step done ``ACK_QUIET_FRACTION`` of the clock's timeout
+   (wall time) or more after its last acknowledgement (a slow participant is never silent that long).
 4. The clock grants up to ``GRANT_WINDOW`` steps beyond the step every participant has
    acknowledged, tick 0 alone first (every node's first step loads its compiled code); paced at
    ``rate`` x real time, only the ticks that are due (:class:`Pacer`); paused, none (``step N``: N
@@ -27,6 +28,7 @@ Protocol (carried over ROS 2 by ``skijump.nodes.clock`` and ``skijump.nodes.part
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
@@ -60,6 +62,10 @@ GRANT_WINDOW = 128
 # of a tick to and an acknowledgement from every participant each step (the cadence measured best
 # in docs/performance.md: 8 steps gave a real-time factor ~20 % lower, 128 no better)
 ACK_EVERY = 64
+# a participant that is computing acknowledges at least this fraction of the clock's timeout (wall
+# time) after its last acknowledgement, however slowly its steps go: the clock takes a participant
+# silent for the timeout for a stuck one
+ACK_QUIET_FRACTION = 0.25
 
 
 @dataclass
@@ -219,9 +225,11 @@ class Pacer:
         return 0 if late <= 0 else 1 + int(late * self.rate * NS_PER_S // self.dt_ns)
 
 
-def ack_due(step: int, granted: int, final: bool, end_run: bool) -> bool:
-    """Whether a participant acknowledges the step it has just done (see the protocol, 3.)."""
-    return step == 0 or final or end_run or step >= granted or step % ACK_EVERY == ACK_EVERY - 1
+def ack_due(step: int, granted: int, final: bool, end_run: bool, quiet_s: float = 0.0, timeout_s: float = math.inf) -> bool:
+    """Whether a participant acknowledges the step it has just done (see the protocol, 3.);
+    ``quiet_s``: wall time since its last acknowledgement, s; ``timeout_s``: the clock's timeout, s."""
+    return (step == 0 or final or end_run or step >= granted or step % ACK_EVERY == ACK_EVERY - 1
+            or quiet_s >= ACK_QUIET_FRACTION * timeout_s)
 
 
 @dataclass
