@@ -51,7 +51,7 @@ def exit_later(seconds: float, code: int) -> bool:
     try:
         libc = ctypes.CDLL(ctypes.util.find_library("c") or None, use_errno=True)
         exit_fn = ctypes.cast(libc._exit, ctypes.c_void_p)
-        event = _SigEvent(sigev_value=code or None, sigev_notify=SIGEV_THREAD, sigev_notify_function=exit_fn)
+        event = _SigEvent(sigev_value=code, sigev_notify=SIGEV_THREAD, sigev_notify_function=exit_fn)
         timer = ctypes.c_void_p()
         if libc.timer_create(CLOCK_MONOTONIC, ctypes.byref(event), ctypes.byref(timer)) != 0:
             return False

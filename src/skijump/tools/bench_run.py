@@ -44,8 +44,12 @@ def _distributed(path: Path, scenario: Config, out: Path, domain: int, floor: bo
     m = re.search(r"run complete: (\d+) steps, sim ([0-9.]+) s, wall ([0-9.]+) s", text)
     if m is None:
         raise RuntimeError("the clock did not report the run:\n" + text[-2000:])
-    run_cpu = sum(float(c) for c in re.findall(r"process CPU [0-9.]+ s \(([0-9.]+) s of it in the run\)", text))
-    return int(m.group(1)), float(m.group(3)), run_cpu, text
+    return int(m.group(1)), float(m.group(3)), sum(_run_cpu(text).values()), text
+
+
+def _run_cpu(text: str) -> dict[str, float]:
+    """Each node's CPU in the run, s, from its last line (:func:`skijump.nodes.runtime.cpu_line`)."""
+    return {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] .*process CPU [0-9.]+ s \(([0-9.]+) s of it in the run\)", text)}
 
 
 def _cpu_figures(label: str, steps: int, cpu_s: float, dt_s: float) -> str:
@@ -78,7 +82,7 @@ def main(args: argparse.Namespace, domain: int) -> int:
         compute = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute ([0-9.]+) s", text)}
         step_cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute .*on-step CPU ([0-9.]+) s", text)}
         rss = {n: float(m) for n, m in re.findall(r"\[(\w+)\] \[INFO\] compute .*peak RSS ([0-9.]+) MB", text)}
-        cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] .*process CPU [0-9.]+ s \(([0-9.]+) s of it in the run", text)}
+        cpu = _run_cpu(text)
         bag = open_bag(Path(tmp) / "dist" / "bag")
         n_msgs = sum(bag.counts.values())
     print(f"distributed_wall_s={dist_wall:.2f} (tick 0 to the last acknowledgement)")
