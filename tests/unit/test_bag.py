@@ -221,14 +221,16 @@ def test_a_failed_run_closes_its_bag_incomplete_with_the_failure(scenario, tmp_p
     assert f"INCOMPLETE (failed: {failure})" in res.stdout and f"skijump.failure: {failure}" in res.stdout
 
 
-def test_an_rclpy_message_encodes_as_its_rclpy_serialization_re_encoded() -> None:
-    # the in-process run hands rclpy messages straight to rosbags' encoder; the recorder re-encodes
-    # what rclpy serialized: the two must give the same bytes for every message of a run
-    from rclpy.serialization import serialize_message
+def test_a_runs_messages_come_back_the_same_through_rosbags_and_rclpy() -> None:
+    # the nodes publish rosbags' encoding of every message (skijump.record.messages); a node reads it
+    # with rosbags (the recorder encodes it again for its bag, as the in-process run does once),
+    # any other ROS 2 program with rclpy (consoles, RViz): every message of a run must come back
+    # the same both ways, to the byte
+    from rclpy.serialization import deserialize_message, serialize_message
 
     from skijump.nodes.standard_msgs import SceneStream
-    from skijump.record.bag import typestore
-    from skijump.record.steptable import BYTE_SEQUENCE_TYPES, RECORDED_TOPICS
+    from skijump.record.messages import from_cdr, to_cdr
+    from skijump.record.steptable import RECORDED_TOPICS, message_class
     from skijump.sim.runner import run
     from skijump.sim.scenario import load_scenario
     from skijump.tools.inprocess import step_messages
@@ -237,10 +239,10 @@ def test_an_rclpy_message_encodes_as_its_rclpy_serialization_re_encoded() -> Non
     msgs: list = []
     scene = SceneStream(sc, 10_000_000)
     run(sc, observer=lambda k, out: msgs.extend(step_messages(out, 10_000_000, 0.01, out.wind is None, scene)))
-    store = typestore()
     assert {t for t, _, _ in msgs} == set(RECORDED_TOPICS)  # every type (the final step has the end event)
     for topic, _, m in msgs:
         typ = RECORDED_TOPICS[topic]
-        if typ in BYTE_SEQUENCE_TYPES:  # both runs write these through rclpy's serializer (inprocess.run_in_process)
-            continue
-        assert bytes(store.serialize_cdr(m, typ)) == bytes(store.serialize_cdr(store.deserialize_cdr(serialize_message(m), typ), typ))
+        data = to_cdr(m)
+        assert to_cdr(from_cdr(data, typ)) == data
+        # rclpy's serializer leaves the padding as it finds it: compare what rosbags makes of it
+        assert to_cdr(from_cdr(serialize_message(deserialize_message(data, message_class(typ))), typ)) == data

@@ -2,7 +2,7 @@
 topic code serves both nodes and tools, and the models never depend on ROS.
 
 Layers, lowest first (a top-level module of skijump is the layer of its name):
-    base      errors, yamlsafe, params, compiled
+    base      errors, units, yamlsafe, params, compiled
     models    the physics (no ROS)
     record    topic names, the step table, the bag (no rclpy)
     sim       steppers, schedule, in-process runner (no ROS)
@@ -18,7 +18,7 @@ import ast
 from pathlib import Path
 
 SRC = Path(__file__).resolve().parents[2] / "src" / "skijump"
-LAYERS = (("errors", "yamlsafe", "params", "compiled"), ("models",), ("record",), ("sim",), ("nodes",), ("tools",),
+LAYERS = (("errors", "units", "yamlsafe", "params", "compiled"), ("models",), ("record",), ("sim",), ("nodes",), ("tools",),
           ("consoles",), ("cli",))
 RANK = {name: i for i, names in enumerate(LAYERS) for name in names}
 ROS = ("rclpy", "rosgraph_msgs", "skijump_interfaces", "builtin_interfaces", "geometry_msgs", "std_msgs")

@@ -23,6 +23,7 @@ from typing import Any
 from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
+from rclpy.time import Time
 from rosgraph_msgs.msg import Clock as ClockMsg
 from skijump_interfaces.msg import ClockStatus, StepAck, Tick
 from skijump_interfaces.srv import Register, StepN
@@ -30,11 +31,11 @@ from std_srvs.srv import Trigger
 
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, proof, scenario_hash, verify
-from skijump.nodes.convert import time_msg
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s, run_node
 from skijump.params import Config
-from skijump.sim.lockstep import NS_PER_S, ClockCore, Foreign, Pacer, dt_to_ns, step_count
+from skijump.sim.lockstep import ClockCore, Foreign, Pacer, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
+from skijump.units import NS_PER_S
 from skijump.yamlsafe import short
 
 PROBE_S = 1.0  # wall time the clock listens at least for another run on its domain before the first tick
@@ -255,7 +256,7 @@ class ClockNode(Completion, Node):
             self._cpu_at_tick0 = process_cpu_s()
             self.get_logger().info("all participants registered; starting")
         self.state = ClockStatus.STATE_RUNNING
-        stamp = time_msg(self.core.time_ns(step))
+        stamp = Time(nanoseconds=self.core.time_ns(step)).to_msg()
         if self._clock_pub.get_subscription_count():  # the participants take sim time from their steps
             self._clock_pub.publish(ClockMsg(clock=stamp))
         tick = self._tick

@@ -2,7 +2,9 @@
 
 Lossless both ways for every field a model reads (float64 to float64), so that a node fed the
 messages computes bit for bit what the in-process runner computes from the records. Rotation
-matrices are rebuilt from the Euler angles with the same function the models use.
+matrices are rebuilt from the Euler angles with the same function the models use. The messages
+built are rosbags' dataclasses (:mod:`skijump.record.messages`); the readers take rosbags' and
+rclpy's messages alike.
 """
 
 from __future__ import annotations
@@ -11,21 +13,6 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
-from builtin_interfaces.msg import Time
-from geometry_msgs.msg import Point, Quaternion, Vector3
-from skijump_interfaces.msg import (
-    AircraftState as AircraftStateMsg,
-)
-from skijump_interfaces.msg import (
-    DeckState,
-    Wind,
-)
-from skijump_interfaces.msg import Event as EventMsg
-from skijump_interfaces.msg import GearLeg as GearLegMsg
-from skijump_interfaces.msg import GearState as GearStateMsg
-from skijump_interfaces.msg import LaunchCommand as LaunchCommandMsg
-from skijump_interfaces.msg import LsoStatus as LsoStatusMsg
-from skijump_interfaces.msg import PilotInput as PilotInputMsg
 
 from skijump.errors import LockstepError
 from skijump.models.frames import euler_to_matrix, matrix_to_quat
@@ -42,8 +29,15 @@ from skijump.models.states import (
     PilotInput,
     WindSample,
 )
+from skijump.record.messages import message_type, point, time_msg, vector3
 from skijump.record.steptable import Stream
-from skijump.sim.lockstep import NS_PER_S
+from skijump.units import NS_PER_S
+
+Header, Quaternion = message_type("std_msgs/msg/Header"), message_type("geometry_msgs/msg/Quaternion")
+_IF = "skijump_interfaces/msg/"
+DeckState, Wind, AircraftStateMsg, GearLegMsg, GearStateMsg, EventMsg, PilotInputMsg, LaunchCommandMsg, LsoStatusMsg = (
+    message_type(_IF + n) for n in ("DeckState", "Wind", "AircraftState", "GearLeg", "GearState", "Event", "PilotInput",
+                                    "LaunchCommand", "LsoStatus"))
 
 SOURCES = ("automatic", "human")
 WIND_FIELDS = {"natural": "natural", "free_air": "free_air", "steady": "steady", "periodic": "periodic",
@@ -79,48 +73,37 @@ def _name(names: tuple[str, ...], value: int, what: str) -> str:
     return names[value]
 
 
-def time_msg(ns: int) -> Time:
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+def stamp(t: float) -> Any:
+    """builtin_interfaces/Time of sim time ``t`` (s), to the nearest nanosecond."""
+    return time_msg(round(t * NS_PER_S))
 
 
-def stamp(t: float) -> Time:
-    ns = round(t * NS_PER_S)
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
-
-
-def _v(a) -> Vector3:
-    return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
-
-
-def _p(a) -> Point:
-    return Point(x=float(a[0]), y=float(a[1]), z=float(a[2]))
+_v, _p = vector3, point
 
 
 def _a(v) -> np.ndarray:
     return np.array([v.x, v.y, v.z])
 
 
-def _quat(R: np.ndarray) -> Quaternion:
+def _quat(R: np.ndarray) -> Any:
     """Unit quaternion of a rotation matrix (for display tools; models use the Euler angles)."""
     w, x, y, z = matrix_to_quat(R)
     return Quaternion(x=float(x), y=float(y), z=float(z), w=float(w))
 
 
-def _header(msg, t: float, frame: str) -> None:
-    msg.header.stamp = stamp(t)
-    msg.header.frame_id = frame
+def _header(t: float, frame: str) -> Any:
+    return Header(stamp=stamp(t), frame_id=frame)
 
 
 # -- carrier ----------------------------------------------------------------------------------------
-def carrier_to_msg(c: CarrierState, step: int) -> DeckState:
-    m = DeckState(step=step, position=_p(c.position_I), velocity=_v(c.velocity_I), acceleration=_v(c.acceleration_I),
-                  orientation=_quat(c.R_IS), euler=_v(c.euler), euler_rate=_v(c.euler_rate),
-                  angular_velocity=_v(c.omega_S), angular_acceleration=_v(c.omega_dot_S))
-    _header(m, c.t, "world")
-    return m
+def carrier_to_msg(c: CarrierState, step: int) -> Any:
+    return DeckState(header=_header(c.t, "world"), step=step, position=_p(c.position_I), velocity=_v(c.velocity_I),
+                     acceleration=_v(c.acceleration_I), orientation=_quat(c.R_IS), euler=_v(c.euler),
+                     euler_rate=_v(c.euler_rate), angular_velocity=_v(c.omega_S),
+                     angular_acceleration=_v(c.omega_dot_S), run_id="", auth="")
 
 
-def carrier_from_msg(m: DeckState, t: float) -> CarrierState:
+def carrier_from_msg(m: Any, t: float) -> CarrierState:
     e = _a(m.euler)
     return CarrierState(t=t, position_I=_a(m.position), velocity_I=_a(m.velocity), acceleration_I=_a(m.acceleration),
                         euler=e, euler_rate=_a(m.euler_rate), omega_S=_a(m.angular_velocity),
@@ -128,34 +111,31 @@ def carrier_from_msg(m: DeckState, t: float) -> CarrierState:
 
 
 # -- wind -------------------------------------------------------------------------------------------
-def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierState) -> Wind:
-    m = Wind(step=step, point=_p(point_I), total=_v(w.total_I), total_carrier=_v(carrier.R_SI @ w.total_I))
-    for name, field in WIND_FIELDS.items():
-        setattr(m, field, _v(w.components_I.get(name, (0.0, 0.0, 0.0))))
+def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierState) -> Any:
     rel = carrier.velocity_I - w.total_I  # deck motion through the air
-    m.wind_over_deck = float(np.linalg.norm(rel))
-    _header(m, w.t, "world")
-    return m
+    parts = {field: _v(w.components_I.get(name, (0.0, 0.0, 0.0))) for name, field in WIND_FIELDS.items()}
+    return Wind(header=_header(w.t, "world"), step=step, point=_p(point_I), total=_v(w.total_I),
+                total_carrier=_v(carrier.R_SI @ w.total_I), **parts, wind_over_deck=float(np.linalg.norm(rel)),
+                run_id="", auth="")
 
 
-def wind_from_msg(m: Wind, t: float) -> WindSample:
+def wind_from_msg(m: Any, t: float) -> WindSample:
     return WindSample(t=t, total_I=_a(m.total), components_I={n: _a(getattr(m, f)) for n, f in WIND_FIELDS.items()})
 
 
 # -- aircraft and gear --------------------------------------------------------------------------------
-def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> AircraftStateMsg:
-    m = AircraftStateMsg(step=step, event_count=event_count, phase=PHASES.index(a.phase), position_carrier=_p(a.position_S),
-                         velocity_carrier=_v(a.velocity_S), euler_carrier=_v(a.euler_S), position_inertial=_p(a.position_I),
-                         velocity_inertial=_v(a.velocity_I), euler_inertial=_v(a.euler_I), angular_velocity=_v(a.omega_B),
-                         airspeed=float(a.airspeed), alpha=float(a.alpha), beta=float(a.beta),
-                         flight_path=float(a.flight_path), load_factor=float(a.load_factor),
-                         height_above_deck=float(a.height_above_deck), height_above_sea=float(a.height_above_sea),
-                         ready=bool(a.ready))
-    _header(m, a.t, "carrier")
-    return m
+def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> Any:
+    return AircraftStateMsg(header=_header(a.t, "carrier"), step=step, phase=PHASES.index(a.phase),
+                            position_carrier=_p(a.position_S), velocity_carrier=_v(a.velocity_S),
+                            euler_carrier=_v(a.euler_S), position_inertial=_p(a.position_I),
+                            velocity_inertial=_v(a.velocity_I), euler_inertial=_v(a.euler_I),
+                            angular_velocity=_v(a.omega_B), airspeed=float(a.airspeed), alpha=float(a.alpha),
+                            beta=float(a.beta), flight_path=float(a.flight_path), load_factor=float(a.load_factor),
+                            height_above_deck=float(a.height_above_deck), height_above_sea=float(a.height_above_sea),
+                            ready=bool(a.ready), event_count=event_count, run_id="", auth="")
 
 
-def aircraft_from_msg(m: AircraftStateMsg, t: float) -> AircraftState:
+def aircraft_from_msg(m: Any, t: float) -> AircraftState:
     return AircraftState(t=t, phase=_name(PHASES, m.phase, "AircraftState.phase"), position_S=_a(m.position_carrier),
                          velocity_S=_a(m.velocity_carrier), euler_S=_a(m.euler_carrier), position_I=_a(m.position_inertial),
                          velocity_I=_a(m.velocity_inertial), euler_I=_a(m.euler_inertial), omega_B=_a(m.angular_velocity),
@@ -164,48 +144,46 @@ def aircraft_from_msg(m: AircraftStateMsg, t: float) -> AircraftState:
                          height_above_sea=m.height_above_sea, ready=m.ready)
 
 
-def gear_to_msg(g: GearState, step: int) -> GearStateMsg:
+def gear_to_msg(g: GearState, step: int) -> Any:
     legs = [GearLegMsg(name=L.name, stroke=float(L.stroke), stroke_rate=float(L.stroke_rate),
                        tyre_deflection=float(L.tyre_deflection), normal_force=float(L.normal_force),
                        friction_force=float(L.friction_force), strut_force=float(L.strut_force), contact=bool(L.contact))
             for L in g.legs]
-    m = GearStateMsg(step=step, legs=legs)
-    _header(m, g.t, "body")
-    return m
+    return GearStateMsg(header=_header(g.t, "body"), step=step, legs=legs, run_id="", auth="")
 
 
-def gear_from_msg(m: GearStateMsg, t: float) -> GearState:
+def gear_from_msg(m: Any, t: float) -> GearState:
     legs = tuple(GearLeg(L.name, L.stroke, L.stroke_rate, L.tyre_deflection, L.normal_force, L.friction_force,
                          L.strut_force, L.contact) for L in m.legs)
     return GearState(t=t, legs=legs)
 
 
-def event_to_msg(e: Event, step: int) -> EventMsg:
-    m = EventMsg(step=step, kind=e.kind, value=float(e.value), detail=e.detail)
-    _header(m, e.t, "carrier")
-    return m
+def event_to_msg(e: Event, step: int) -> Any:
+    return EventMsg(header=_header(e.t, "carrier"), step=step, kind=e.kind, value=float(e.value), detail=e.detail,
+                    run_id="", auth="")
 
 
 # -- pilot, LSO -------------------------------------------------------------------------------------
-def pilot_to_msg(p: PilotInput, step: int) -> PilotInputMsg:
-    m = PilotInputMsg(step=step, stick_pitch=float(p.stick_pitch), stick_roll=float(p.stick_roll),
-                      throttle=float(p.throttle), source=SOURCES.index(p.source))
-    _header(m, p.t, "body")
-    return m
+def pilot_to_msg(p: PilotInput, step: int, received_ns: int = 0) -> Any:
+    """``received_ns``: the wall time a human input reached the pilot node (0: automatic)."""
+    return PilotInputMsg(header=_header(p.t, "body"), step=step, stick_pitch=float(p.stick_pitch),
+                         stick_roll=float(p.stick_roll), throttle=float(p.throttle), source=SOURCES.index(p.source),
+                         received=time_msg(received_ns), run_id="", auth="")
 
 
-def pilot_from_msg(m: PilotInputMsg, t: float) -> PilotInput:
+def pilot_from_msg(m: Any, t: float) -> PilotInput:
     return PilotInput(t=t, stick_pitch=m.stick_pitch, stick_roll=m.stick_roll, throttle=m.throttle,
                       source=_name(SOURCES, m.source, "PilotInput.source"))
 
 
-def command_to_msg(c: LaunchCommand, step: int) -> LaunchCommandMsg:
-    m = LaunchCommandMsg(step=step, action=LAUNCH_ACTIONS.index(c.action), source=SOURCES.index(c.source), reason=c.reason)
-    _header(m, c.t, "carrier")
-    return m
+def command_to_msg(c: LaunchCommand, step: int, received_ns: int = 0) -> Any:
+    """``received_ns``: the wall time a human command reached the LSO node (0: automatic)."""
+    return LaunchCommandMsg(header=_header(c.t, "carrier"), step=step, action=LAUNCH_ACTIONS.index(c.action),
+                            source=SOURCES.index(c.source), reason=c.reason, received=time_msg(received_ns),
+                            run_id="", auth="")
 
 
-def command_from_msg(m: LaunchCommandMsg, t: float) -> LaunchCommand:
+def command_from_msg(m: Any, t: float) -> LaunchCommand:
     return LaunchCommand(t=t, action=_name(LAUNCH_ACTIONS, m.action, "LaunchCommand.action"),
                          source=_name(SOURCES, m.source, "LaunchCommand.source"), reason=m.reason)
 
@@ -216,13 +194,12 @@ LSO_FIELDS = ("predicted_exit_time", "predicted_deck_pitch", "predicted_deck_pit
               "window_opens_in_s", "window_open_for_s")
 
 
-def lso_status_to_msg(s: LsoStatus, step: int) -> LsoStatusMsg:
-    m = LsoStatusMsg(step=step, go=bool(s.go), reason=s.reason, **{f: float(getattr(s, f)) for f in LSO_FIELDS})
-    _header(m, s.t, "carrier")
-    return m
+def lso_status_to_msg(s: LsoStatus, step: int) -> Any:
+    return LsoStatusMsg(header=_header(s.t, "carrier"), step=step, go=bool(s.go), reason=s.reason,
+                        **{f: float(getattr(s, f)) for f in LSO_FIELDS}, run_id="", auth="")
 
 
-def lso_status_from_msg(m: LsoStatusMsg, t: float) -> LsoStatus:
+def lso_status_from_msg(m: Any, t: float) -> LsoStatus:
     return LsoStatus(t=t, go=bool(m.go), reason=m.reason, **{f: float(getattr(m, f)) for f in LSO_FIELDS})
 
 

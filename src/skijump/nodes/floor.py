@@ -19,11 +19,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from skijump.nodes import topics
-from skijump.nodes.convert import time_msg
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.recorder import DERIVED_QOS, publish_derived
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.params import Config
+from skijump.record.messages import default_message, time_msg, to_cdr
 from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAM_OF_TOPIC, STREAMS, in_bundles, message_class
 
 
@@ -67,7 +67,7 @@ class FloorNode(LockstepNode):
         for input_name, topic, msgtype, on_final, bundled in self.floor.inputs:
             self.add_input(input_name, msgtype, topic, 0, on_final, bundled)
         self.outputs = [(self.create_output(t, m) if t in STREAM_OF_TOPIC else self.create_publisher(message_class(m), t, qos),
-                         message_class(m), t) for t, m, qos in self.floor.outputs]
+                         m, t) for t, m, qos in self.floor.outputs]
 
     def on_registered(self) -> None:
         if self.floor.ahead:
@@ -75,13 +75,16 @@ class FloorNode(LockstepNode):
 
     def _publish(self, step: int) -> None:
         stamp = time_msg(step * self._dt_ns)
-        for pub, msg_type, topic in self.outputs:
-            msg = msg_type()
+        for pub, msgtype, topic in self.outputs:
+            msg = default_message(msgtype)
             if hasattr(msg, "step"):
                 msg.step = step
             if hasattr(msg, "header"):
                 msg.header.stamp = stamp
-            publish_derived(pub, topic, msg)  # a data stream is never ON_DEMAND: always published
+            if topic in STREAM_OF_TOPIC:
+                pub.publish(msg)  # signed and encoded, as a node's output stream
+            else:
+                publish_derived(pub, topic, to_cdr(msg))
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         if not final or self.floor.at_final:

@@ -18,7 +18,7 @@ from skijump_interfaces.msg import LaunchCommand
 
 from skijump.models.states import LAUNCH_ACTIONS
 from skijump.nodes import topics
-from skijump.nodes.convert import command_to_msg, lso_status_to_msg, time_msg
+from skijump.nodes.convert import command_to_msg, lso_status_to_msg
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import run_node
 from skijump.params import Config
@@ -54,9 +54,7 @@ class LsoNode(LockstepNode):
             self.publish_outputs(step, self.stepper.step(t, *data.values()), data)
             return
         status = self.advisor.step(t, data["carrier"], data["aircraft"], launched=self.held.launched)
-        command = command_to_msg(self.held.at(t), step)
-        command.received = time_msg(self.held.received_ns)
-        self.publisher("command").publish(command)
+        self.publisher("command").publish(command_to_msg(self.held.at(t), step, self.held.received_ns))
         self.publisher("lso_status").publish(lso_status_to_msg(status, step))
 
 

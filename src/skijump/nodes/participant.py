@@ -30,7 +30,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.serialization import serialize_message
+from rclpy.time import Time
 from rosgraph_msgs.msg import Clock as ClockMsg
 from skijump_interfaces.msg import Bundle, ClockStatus, StepAck, Tick
 from skijump_interfaces.srv import Register
@@ -38,28 +38,29 @@ from skijump_interfaces.srv import Register
 from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
-from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages, time_msg
+from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s
 from skijump.params import Config
-from skijump.record.bag import typestore
 from skijump.record.bundle import MalformedBundle, pack, unpack
+from skijump.record.messages import default_message, from_cdr, to_cdr
 from skijump.record.steptable import BUNDLE_TYPE, STREAM, STREAM_OF_TOPIC, Stage, bundle_of, in_bundles, message_class, stage
-from skijump.sim.lockstep import NS_PER_S, Foreign, StepGate, ack_due, dt_to_ns, step_count
+from skijump.sim.lockstep import Foreign, StepGate, ack_due, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
+from skijump.units import NS_PER_S
 
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
 
 
 class RecordedPublisher(SignedPublisher):
-    """The publisher of one of a stage's output streams: it signs each message, publishes its CDR
-    bytes and keeps them for the node's next bundle."""
+    """The publisher of one of a stage's output streams: it signs each message (a rosbags one:
+    :mod:`skijump.record.messages`), publishes its CDR bytes and keeps them for the node's next bundle."""
 
     def __init__(self, publisher: Any, topic: str, signer: Signer, pending: list[tuple[str, bytes]]) -> None:
         super().__init__(publisher, topic, signer)
         self._pending = pending
 
     def publish(self, msg: Any) -> None:
-        data = serialize_message(self._signer.sign(self._topic, msg))
+        data = to_cdr(self._signer.sign(self._topic, msg))
         self._pub.publish(data)
         self._pending.append((self._topic, data))
 
@@ -101,6 +102,7 @@ class LockstepNode(Completion, Node):
         self._early: list[Callable[[], None]] = []  # messages received before the registration reply
         self._data_inputs: list[tuple[str, str]] = []  # (topic, message type) of every data input
         self._pending: list[tuple[str, bytes]] = []  # (topic, CDR) published since the last bundle
+        self._output_types: list[str] = []  # message type of every output stream
         self._bundle_pub: Any = None  # created with the first output stream
         self._bundled: dict[str, dict[str, tuple[str, Callable[[Any], object]]]] = {}  # bundle topic -> topic -> (type, handler)
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
@@ -151,6 +153,7 @@ class LockstepNode(Completion, Node):
         if self._bundle_pub is None:
             self._bundle_pub = super().create_publisher(Bundle, bundle_of(topic), topics.DATA_QOS)
         pub = super().create_publisher(message_class(msgtype), topic, topics.DATA_QOS)
+        self._output_types.append(msgtype)
         return RecordedPublisher(pub, topic, self.signer, self._pending)
 
     def publisher(self, stream: str) -> Any:
@@ -188,12 +191,11 @@ class LockstepNode(Completion, Node):
     def subscribe_raw(self, topic: str, msgtype: str, handle: Callable[[Any], object]) -> None:
         """Subscribe to ``topic``, taking the serialized message and decoding it with rosbags (about
         half the time of rclpy's message objects, and the tag check on them too), once registered."""
-        store = typestore()
         cls = message_class(msgtype)
 
         def on_raw(data: bytes) -> None:
             if self.until_registered(lambda: on_raw(data)):
-                handle(store.deserialize_cdr(data, msgtype))
+                handle(from_cdr(data, msgtype))
 
         self.create_subscription(cls, topic, on_raw, topics.DATA_QOS, raw=True)
         self._data_inputs.append((topic, msgtype))
@@ -209,8 +211,6 @@ class LockstepNode(Completion, Node):
         self._data_inputs.append((topic, msgtype))
 
     def _unbundler(self, where: str, handlers: dict[str, tuple[str, Callable[[Any], object]]]) -> Callable[[Any], None]:
-        store = typestore()
-
         def on_bundle(bundle: Any) -> None:
             try:
                 parts = unpack(bundle.topics, bundle.sizes.tolist(), bundle.data.tobytes())
@@ -223,7 +223,7 @@ class LockstepNode(Completion, Node):
                     continue
                 msgtype, handle = handlers[topic]
                 try:
-                    msg = store.deserialize_cdr(part, msgtype)
+                    msg = from_cdr(part, msgtype)
                 except Exception as exc:  # rosbags raises several kinds on bytes that are not the type
                     self.drop_foreign(where, f"a message for {topic} that is not a {msgtype} ({exc})")
                     continue
@@ -321,15 +321,17 @@ class LockstepNode(Completion, Node):
             handle()
 
     def warm_up(self) -> None:
-        """Decode and convert a default message of every data input once before the run: rosbags
-        generates a type's decoder on first use and numba loads a converter's compiled code on its
-        first call (0.2 s in the recorder), which would otherwise delay the run's first step."""
-        store = typestore()
+        """Decode and convert a default message of every data input, and encode one of every
+        output, once before the run: rosbags generates a type's decoder and encoder on first use
+        and numba loads a converter's compiled code on its first call (0.2 s in the recorder),
+        which would otherwise delay the run's first step."""
         for topic, msgtype in self._data_inputs:
-            msg = store.deserialize_cdr(serialize_message(message_class(msgtype)()), msgtype)
+            msg = from_cdr(to_cdr(default_message(msgtype)), msgtype)
             name = STREAM_OF_TOPIC.get(topic)
             if name in FROM_MSG:
                 FROM_MSG[name](msg, 0.0)
+        for msgtype in self._output_types:
+            to_cdr(default_message(msgtype))
 
     def fail(self, message: str) -> None:
         """End this node's part in a failed run: exit code 1, and ``message`` is the reason every
@@ -376,7 +378,7 @@ class LockstepNode(Completion, Node):
         while not self.done and gate.ready():
             (step, final), inputs = gate.take()
             time_ns = step * self._dt_ns
-            self._sim_time.clock_callback(ClockMsg(clock=time_msg(time_ns)))
+            self._sim_time.clock_callback(ClockMsg(clock=Time(nanoseconds=time_ns).to_msg()))
             t0, c0 = time.perf_counter(), time.thread_time()
             self.on_step(step, time_ns, inputs, final)
             self.compute_s += time.perf_counter() - t0

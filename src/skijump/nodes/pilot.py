@@ -15,7 +15,7 @@ from typing import Any
 from skijump_interfaces.msg import PilotInput
 
 from skijump.nodes import topics
-from skijump.nodes.convert import pilot_to_msg, time_msg
+from skijump.nodes.convert import pilot_to_msg
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import run_node
 from skijump.params import Config
@@ -45,9 +45,7 @@ class PilotNode(LockstepNode):
             return
         t = self.step_time(step)
         if self.human:
-            msg = pilot_to_msg(self.held.at(t), step)
-            msg.received = time_msg(self.held.received_ns)
-            self.publisher("pilot").publish(msg)
+            self.publisher("pilot").publish(pilot_to_msg(self.held.at(t), step, self.held.received_ns))
         else:
             data = self.stage_inputs(inputs, t)
             self.publish_outputs(step, self.stepper.step(t, *data.values()), data)

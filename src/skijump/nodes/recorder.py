@@ -29,31 +29,20 @@ import os
 from pathlib import Path
 from typing import Any
 
-from rclpy.serialization import serialize_message
-from rosgraph_msgs.msg import Clock
-from skijump_interfaces.msg import Tick
-
 from skijump.errors import ConfigError
 from skijump.models.states import EVENT_KINDS
 from skijump.nodes import topics
-from skijump.nodes.convert import aircraft_from_msg, carrier_from_msg, time_msg
+from skijump.nodes.convert import aircraft_from_msg, carrier_from_msg
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LIVE_ENV, LiveView
-from skijump.record.steptable import (
-    AT_FINAL,
-    BYTE_SEQUENCE_TYPES,
-    DERIVED,
-    PRODUCER,
-    RECORDED_TOPICS,
-    STREAMS,
-    message_class,
-)
-from skijump.sim.lockstep import NS_PER_S
+from skijump.record.messages import message_type, time_msg
+from skijump.record.steptable import AT_FINAL, CLOCK_TYPE, DERIVED, PRODUCER, STREAMS, TICK_TYPE, message_class
 from skijump.sim.scenario import scenario_text
+from skijump.units import NS_PER_S
 
 # the kind of the aircraft's last event of a run: the step that carries it is the run's final one
 # (the recorder knows it from the data, before the clock's final grant can tell it)
@@ -80,27 +69,21 @@ DERIVED_QOS = {
 ON_DEMAND = frozenset({topics.TF, topics.CARRIER_ODOM, topics.AIRCRAFT_ODOM})
 
 
-def publish_derived(pub: Any, topic: str, msg: Any) -> None:
-    """Publish a derived standard message (:data:`ON_DEMAND`: only to a subscriber)."""
+def publish_derived(pub: Any, topic: str, cdr: bytes) -> None:
+    """Publish a derived standard message's CDR bytes (:data:`ON_DEMAND`: only to a subscriber)."""
     if topic not in ON_DEMAND or pub.get_subscription_count():
-        pub.publish(msg)
+        pub.publish(cdr)
 
 
-def write_msg(bag: BagWriter, topic: str, time_ns: int, msg: Any) -> bytes:
-    """Record a rosbags or rclpy message; returns the CDR bytes written. rosbags' encoder reads both
-    (for an rclpy one the same bytes as rclpy's serializer, padding zeroed: :meth:`BagWriter.write_message`),
-    except the array.array of byte sequences (Marker's texture and mesh data): markers, rclpy ones
-    only, go through rclpy's serializer (:data:`BYTE_SEQUENCE_TYPES`)."""
-    if RECORDED_TOPICS[topic] in BYTE_SEQUENCE_TYPES:
-        return bag.write(topic, time_ns, serialize_message(msg))
-    return bag.write_message(topic, time_ns, msg)
+Clock, Tick = message_type(CLOCK_TYPE), message_type(TICK_TYPE)
 
 
 def clock_messages(step: int, time_ns: int, dt_s: float, final: bool) -> list[tuple[str, Any]]:
     """The first records of step ``step`` in every bag: /clock (the step's time) and its tick as one
     step (the clock's grants cover several steps and carry the run id and tag)."""
     stamp = time_msg(time_ns)
-    return [(topics.CLOCK, Clock(clock=stamp)), (topics.TICK, Tick(step=step, time=stamp, dt=dt_s, final=final))]
+    return [(topics.CLOCK, Clock(clock=stamp)),
+            (topics.TICK, Tick(step=step, time=stamp, dt=dt_s, final=final, run_id="", auth=""))]
 
 
 def stamp_ns(msg: Any) -> int:
@@ -166,11 +149,12 @@ class RecorderNode(LockstepNode):
         except OSError as exc:  # a full disk or an I/O error: the run cannot be recorded
             self.fail(f"cannot write the bag {self.bag.path}: {exc.strerror or exc} (at step {step})")
 
-    def _write(self, topic: str, time_ns: int, msg: Any) -> None:
-        """Record a message (and serve it live)."""
-        cdr = write_msg(self.bag, topic, time_ns, msg)
+    def _write(self, topic: str, time_ns: int, msg: Any) -> bytes:
+        """Record a message (and serve it live); returns its CDR bytes."""
+        cdr = self.bag.write_message(topic, time_ns, msg)
         if self.live is not None:
             self.live.log(topic, time_ns, cdr)
+        return cdr
 
     def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         write = self._write
@@ -193,8 +177,7 @@ class RecorderNode(LockstepNode):
         t = self.step_time(step)  # the records' time field; the standard messages are stamped t_k (ns)
         carrier, aircraft = carrier_from_msg(inputs["carrier"], t), aircraft_from_msg(inputs["aircraft"], t)
         for topic, msg in self.scene.messages(step, carrier, aircraft, final):
-            write(topic, time_ns, msg)
-            publish_derived(self.derived_pubs[topic], topic, msg)
+            publish_derived(self.derived_pubs[topic], topic, write(topic, time_ns, msg))
         if final:
             self.on_close("done")
         elif step % FLUSH_STEPS == FLUSH_STEPS - 1:

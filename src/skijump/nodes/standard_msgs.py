@@ -30,19 +30,23 @@ import math
 from typing import Any
 
 import numpy as np
-from builtin_interfaces.msg import Duration, Time
-from geometry_msgs.msg import Point, Quaternion, TransformStamped, Vector3
-from nav_msgs.msg import Odometry
-from std_msgs.msg import ColorRGBA
-from tf2_msgs.msg import TFMessage
-from visualization_msgs.msg import Marker, MarkerArray
 
 from skijump.models.deck import Deck
 from skijump.models.frames import euler_to_matrix, matrix_to_quat
 from skijump.models.states import AircraftState, CarrierState
 from skijump.nodes import topics
 from skijump.params import Config, Number, Section, load_data_file
-from skijump.sim.lockstep import NS_PER_S
+from skijump.record.messages import default_message, message_type, point, time_msg, vector3
+from skijump.units import NS_PER_S
+
+Header = message_type("std_msgs/msg/Header")
+Point, Quaternion, Pose, Twist, Transform, TransformStamped = (
+    message_type(f"geometry_msgs/msg/{n}") for n in ("Point", "Quaternion", "Pose", "Twist", "Transform", "TransformStamped"))
+PoseWithCovariance, TwistWithCovariance = (message_type(f"geometry_msgs/msg/{n}") for n in ("PoseWithCovariance",
+                                                                                           "TwistWithCovariance"))
+Odometry, TFMessage = message_type("nav_msgs/msg/Odometry"), message_type("tf2_msgs/msg/TFMessage")
+ColorRGBA, Marker = message_type("std_msgs/msg/ColorRGBA"), message_type("visualization_msgs/msg/Marker")
+MarkerArray = message_type("visualization_msgs/msg/MarkerArray")
 
 WORLD, WORLD_NED, CARRIER, BODY, BASE_LINK = "world", "world_ned", "carrier_frd", "base_link_frd", "base_link"
 PARENT = {WORLD_NED: WORLD, CARRIER: WORLD_NED, BODY: WORLD_NED, BASE_LINK: BODY}
@@ -72,35 +76,21 @@ def scene_sizes(scenario: Config) -> tuple[float, float, float]:
     return float(carrier["deck_width_m"]), float(aircraft["length_m"]), float(scenario.aircraft.span_m)
 
 
-def _time(ns: int) -> Time:
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+_time, _vec, _pt = time_msg, vector3, point
 
 
-def _quat(q: Any) -> Quaternion:
+def _quat(q: Any) -> Any:
     return Quaternion(w=float(q[0]), x=float(q[1]), y=float(q[2]), z=float(q[3]))
 
 
-def _vec(a: Any) -> Vector3:
-    return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
-
-
-def _pt(a: Any) -> Point:
-    return Point(x=float(a[0]), y=float(a[1]), z=float(a[2]))
-
-
-def transform(t_ns: int, parent: str, child: str, origin: Any, q_wxyz: Any) -> TransformStamped:
+def transform(t_ns: int, parent: str, child: str, origin: Any, q_wxyz: Any) -> Any:
     """``parent -> child``: the child's origin in the parent (m), the rotation (w, x, y, z) taking
     child components to parent components."""
-    tf = TransformStamped()
-    tf.header.stamp = _time(t_ns)
-    tf.header.frame_id = parent
-    tf.child_frame_id = child
-    tf.transform.translation = _vec(origin)
-    tf.transform.rotation = _quat(q_wxyz)
-    return tf
+    return TransformStamped(header=Header(stamp=_time(t_ns), frame_id=parent), child_frame_id=child,
+                            transform=Transform(translation=_vec(origin), rotation=_quat(q_wxyz)))
 
 
-def static_transforms(t_ns: int) -> TFMessage:
+def static_transforms(t_ns: int) -> Any:
     """/tf_static: ``world -> world_ned`` (NED to ENU) and ``base_link_frd -> base_link`` (FRD to FLU)."""
     return TFMessage(transforms=[transform(t_ns, WORLD, WORLD_NED, (0.0, 0.0, 0.0), NED_TO_ENU),
                                  transform(t_ns, BODY, BASE_LINK, (0.0, 0.0, 0.0), FRD_TO_FLU)])
@@ -110,41 +100,38 @@ def _R(euler: Any) -> np.ndarray:
     return euler_to_matrix(float(euler[0]), float(euler[1]), float(euler[2]))
 
 
-def poses(t_ns: int, carrier: CarrierState, aircraft: AircraftState) -> TFMessage:
+def poses(t_ns: int, carrier: CarrierState, aircraft: AircraftState) -> Any:
     """/tf: the inertial poses of S (``world_ned -> carrier_frd``) and B (``world_ned -> base_link_frd``)."""
     return TFMessage(transforms=[transform(t_ns, WORLD_NED, CARRIER, carrier.position_I, matrix_to_quat(_R(carrier.euler))),
                                  transform(t_ns, WORLD_NED, BODY, aircraft.position_I, matrix_to_quat(_R(aircraft.euler_I)))])
 
 
-def odometry(t_ns: int, child: str, position_I: Any, euler: Any, velocity_I: Any, omega: Any) -> Odometry:
+def odometry(t_ns: int, child: str, position_I: Any, euler: Any, velocity_I: Any, omega: Any) -> Any:
     """Pose of ``child`` in ``world_ned``; twist in ``child`` (linear ``R^T v_I``, angular ``omega``)."""
     R = _R(euler)
-    m = Odometry(child_frame_id=child)
-    m.header.stamp = _time(t_ns)
-    m.header.frame_id = WORLD_NED
-    m.pose.pose.position = _pt(position_I)
-    m.pose.pose.orientation = _quat(matrix_to_quat(R))
-    m.twist.twist.linear = _vec(R.T @ np.asarray(velocity_I, dtype=float))
-    m.twist.twist.angular = _vec(omega)
-    return m
+    pose = Pose(position=_pt(position_I), orientation=_quat(matrix_to_quat(R)))
+    twist = Twist(linear=_vec(R.T @ np.asarray(velocity_I, dtype=float)), angular=_vec(omega))
+    return Odometry(header=Header(stamp=_time(t_ns), frame_id=WORLD_NED), child_frame_id=child,
+                    pose=PoseWithCovariance(pose=pose, covariance=np.zeros(36)),
+                    twist=TwistWithCovariance(twist=twist, covariance=np.zeros(36)))
 
 
-def carrier_odometry(t_ns: int, c: CarrierState) -> Odometry:
+def carrier_odometry(t_ns: int, c: CarrierState) -> Any:
     return odometry(t_ns, CARRIER, c.position_I, c.euler, c.velocity_I, c.omega_S)
 
 
-def aircraft_odometry(t_ns: int, a: AircraftState) -> Odometry:
+def aircraft_odometry(t_ns: int, a: AircraftState) -> Any:
     return odometry(t_ns, BODY, a.position_I, a.euler_I, a.velocity_I, a.omega_B)
 
 
 # -- markers -----------------------------------------------------------------------------------------
 def _marker(t_ns: int, frame: str, ns: str, kind: int, points: list[Any], rgba: tuple[float, float, float, float],
-            width: float = 1.0) -> Marker:
-    m = Marker(ns=ns, id=0, type=kind, action=Marker.ADD, frame_locked=True, lifetime=Duration())
-    m.header.stamp = _time(t_ns)
-    m.header.frame_id = frame
+            width: float = 1.0) -> Any:
+    m = default_message(Marker.__msgtype__)
+    m.ns, m.id, m.type, m.action, m.frame_locked = ns, 0, kind, Marker.ADD, True
+    m.header = Header(stamp=_time(t_ns), frame_id=frame)
     m.pose.orientation.w = 1.0
-    m.scale = Vector3(x=width, y=width, z=width)
+    m.scale = vector3((width, width, width))
     m.color = ColorRGBA(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3])
     m.points = [p if isinstance(p, Point) else _pt(p) for p in points]
     return m
@@ -179,7 +166,7 @@ def aircraft_outline(length: float, span: float) -> list[tuple[float, float, flo
             (root_le, 0.0, 0.0), (root_te, 0.0, 0.0), (tip_x, -half, 0.0), *fin]
 
 
-def scene_markers(t_ns: int, deck: Deck, deck_width: float, length: float, span: float) -> MarkerArray:
+def scene_markers(t_ns: int, deck: Deck, deck_width: float, length: float, span: float) -> Any:
     """/scene/markers: deck surface (flat deck and ramp) and its outline in ``carrier_frd``, the
     aircraft in ``base_link_frd``."""
     prof = deck_profile(deck)
@@ -193,7 +180,7 @@ def scene_markers(t_ns: int, deck: Deck, deck_width: float, length: float, span:
     ])  # fmt: skip
 
 
-def trace_marker(t_ns: int, points_I: list[Any]) -> MarkerArray:
+def trace_marker(t_ns: int, points_I: list[Any]) -> Any:
     """/scene/trace: the c.m.'s positions so far, in ``world_ned`` (``Point`` messages are taken as they are)."""
     return MarkerArray(markers=[_marker(t_ns, WORLD_NED, "trace", Marker.LINE_STRIP, points_I, (1.0, 0.3, 0.2, 1.0), width=0.2)])
 
@@ -212,7 +199,7 @@ class SceneStream:
         self.sizes = scene_sizes(scenario)
         self.trace_steps = max(1, round(TRACE_PERIOD_S * NS_PER_S / dt_ns))
         self.dt_ns = dt_ns
-        self.trace: list[Point] = []  # built once each: a run's trace messages repeat every earlier point
+        self.trace: list[Any] = []  # built once each: a run's trace messages repeat every earlier point
 
     def messages(self, step: int, carrier: CarrierState, aircraft: AircraftState, final: bool) -> list[tuple[str, Any]]:
         t_ns = step * self.dt_ns

@@ -110,9 +110,9 @@ class BagWriter:
         return self.write_message(topic, time_ns, typestore().deserialize_cdr(cdr, msgtype))
 
     def write_message(self, topic: str, time_ns: int, msg: Any) -> bytes:
-        """Write a message object: a rosbags one, or an rclpy one (rosbags' encoder reads the same
-        field names; its bytes equal those of :meth:`write`, padding zeroed, at a seventh of the cost).
-        Returns the CDR bytes written (for a live view)."""
+        """Write a message of the type store (:mod:`skijump.record.messages`; rosbags' encoder reads
+        an rclpy one too, slower): its bytes equal those of :meth:`write`, padding zeroed.
+        Returns the CDR bytes written (for a live view, or to publish)."""
         conn = self._conns[topic]
         data = bytes(typestore().serialize_cdr(msg, conn.msgtype))
         self._writer.write(conn, time_ns, data)

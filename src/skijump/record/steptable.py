@@ -101,9 +101,6 @@ DERIVED: dict[str, str] = {
     topics.AIRCRAFT_ODOM: "nav_msgs/msg/Odometry",
     topics.TRACE: "visualization_msgs/msg/MarkerArray",
 }
-# types whose rclpy messages hold byte sequences as array.array, which rosbags' encoder does not take:
-# written through rclpy's serializer (and re-encoded), every other rclpy message straight to rosbags
-BYTE_SEQUENCE_TYPES = frozenset({"visualization_msgs/msg/MarkerArray"})
 # topic -> message type of everything a run records: /clock and the tick first, then the streams,
 # then the derived standard messages
 RECORDED_TOPICS: dict[str, str] = {topics.CLOCK: CLOCK_TYPE, topics.TICK: TICK_TYPE,

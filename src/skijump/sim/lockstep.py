@@ -34,8 +34,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from skijump.errors import LockstepError
-
-NS_PER_S = 1_000_000_000
+from skijump.units import NS_PER_S
 
 
 def dt_to_ns(dt_s: float) -> int:

@@ -96,8 +96,7 @@ from skijump.tools.summary_table import (  # noqa: F401 - the columns are part o
     write_summary,
 )
 from skijump.tools.trough import after_exit, first_trough, sink_below_exit
-
-NS_PER_S = 1_000_000_000
+from skijump.units import NS_PER_S
 
 # topics the analysis reads
 DECK, AIRCRAFT, GEAR = topics.DECK_STATE, topics.AIRCRAFT_STATE, topics.GEAR_STATE

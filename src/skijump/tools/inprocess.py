@@ -17,7 +17,7 @@ from pathlib import Path
 
 from skijump.errors import SkijumpError
 from skijump.nodes.convert import stream_messages
-from skijump.nodes.recorder import clock_messages, stamp_ns, write_msg
+from skijump.nodes.recorder import clock_messages, stamp_ns
 from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
@@ -104,6 +104,6 @@ class PendingBag:
 def _write_step(bag: BagWriter, out: StepOutputs, scenario: Config, scene: SceneStream, live: LiveView | None) -> None:
     """Write (and serve) one step's messages."""
     for topic, t_ns, msg in step_messages(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene):
-        cdr = write_msg(bag, topic, t_ns, msg)
+        cdr = bag.write_message(topic, t_ns, msg)
         if live is not None:
             live.log(topic, t_ns, cdr)

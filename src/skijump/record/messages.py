@@ -1,0 +1,96 @@
+"""A run's messages as plain data: rosbags' dataclasses of the ROS 2 message types.
+
+Every message the nodes exchange on the data topics, and every one a bag records, is built as an
+instance of the type store's class (:func:`skijump.record.bag.typestore`: Jazzy's types and this
+project's ``msgs/``) and turned into CDR bytes with rosbags' encoder (:func:`to_cdr`), which zeroes
+the alignment padding: equal messages give equal bytes, whichever process encodes them. A node
+publishes those bytes as they are (rclpy takes serialized messages), its readers decode them with
+rosbags, and the recorder and the in-process runner write the same bytes to their bags. Building
+these classes costs a tenth of rclpy's message objects (whose fields are checked properties), and
+encoding them a third of rclpy's serializer (``docs/performance.md``). Plain data, no rclpy.
+
+Numeric arrays and sequences are numpy arrays, as rosbags decodes them; strings are ``str``.
+Importing this module builds the type store (~0.3 s, once per process).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import cache
+from typing import Any
+
+import numpy as np
+
+from skijump.record.bag import typestore
+from skijump.units import NS_PER_S
+
+# rosbags' node types of a field definition (rosbags.interfaces.Nodetype), by value
+_BASE, _NAME, _ARRAY, _SEQUENCE = 1, 2, 3, 4
+_NUMPY = {"bool": np.bool_, "byte": np.uint8, "char": np.uint8, "int8": np.int8, "uint8": np.uint8,
+          "int16": np.int16, "uint16": np.uint16, "int32": np.int32, "uint32": np.uint32,
+          "int64": np.int64, "uint64": np.uint64, "float32": np.float32, "float64": np.float64}  # fmt: skip
+
+
+def message_type(msgtype: str) -> Any:
+    """The class of ``msgtype`` ("package/msg/Name"); KeyError for a type the store does not hold."""
+    return typestore().types[msgtype]
+
+
+Time = message_type("builtin_interfaces/msg/Time")
+Point, Vector3 = message_type("geometry_msgs/msg/Point"), message_type("geometry_msgs/msg/Vector3")
+
+
+def time_msg(ns: int) -> Any:
+    """builtin_interfaces/Time of ``ns`` nanoseconds (sim time since the run's start, or wall time)."""
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
+def vector3(a: Any) -> Any:
+    """geometry_msgs/Vector3 of the first three elements of ``a``."""
+    return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
+
+
+def point(a: Any) -> Any:
+    """geometry_msgs/Point of the first three elements of ``a``."""
+    return Point(x=float(a[0]), y=float(a[1]), z=float(a[2]))
+
+
+def to_cdr(msg: Any) -> bytes:
+    """The CDR bytes (little endian, padding zeroed) of a message of the type store."""
+    return bytes(typestore().serialize_cdr(msg, msg.__msgtype__))
+
+
+def from_cdr(data: bytes, msgtype: str) -> Any:
+    """The message of type ``msgtype`` that CDR bytes hold (rosbags raises on bytes that are not one)."""
+    return typestore().deserialize_cdr(data, msgtype)
+
+
+def default_message(msgtype: str) -> Any:
+    """A message of ``msgtype`` with every field zero, false, "", an empty sequence or an array of
+    such (the default values a .msg file may give, such as a Quaternion's w = 1, are not applied:
+    rosbags' type store does not keep them)."""
+    return _default_factory(msgtype)()
+
+
+@cache
+def _default_factory(msgtype: str) -> Callable[[], Any]:
+    cls = message_type(msgtype)
+    fields = [_field_default(node, desc) for _, (node, desc) in typestore().fielddefs[msgtype][1]]
+    return lambda: cls(*(make() for make in fields))
+
+
+def _field_default(node: int, desc: Any) -> Callable[[], Any]:
+    if node == _NAME:
+        return _default_factory(desc)
+    if node == _BASE:
+        kind = desc[0]
+        value: Any = "" if kind in ("string", "wstring") else False if kind == "bool" else 0.0 if kind.startswith("float") else 0
+        return lambda: value
+    (sub, subdesc), length = desc
+    if sub == _BASE and subdesc[0] in _NUMPY:
+        dtype = _NUMPY[subdesc[0]]
+        size = length if node == _ARRAY else 0
+        return lambda: np.zeros(size, dtype=dtype)
+    element = _field_default(sub, subdesc)
+    count = length if node == _ARRAY else 0
+    return lambda: [element() for _ in range(count)]
