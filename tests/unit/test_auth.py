@@ -13,7 +13,7 @@ from rclpy.serialization import serialize_message
 from skijump_interfaces.msg import AircraftState, GearLeg, GearState, LaunchCommand
 
 from skijump.errors import ConfigError, LockstepError
-from skijump.nodes.auth import Signer, canonical, read_key, tag, walk, write_key
+from skijump.nodes.auth import Signer, canonical, read_key, tag, write_key
 from skijump.nodes.convert import command_from_msg, enum_problem
 from skijump.record.bag import typestore
 from skijump.record.steptable import STREAMS, message_class
@@ -56,19 +56,74 @@ def _random_fill(msg: Any, rng: random.Random) -> Any:
     return msg
 
 
-def test_the_compiled_canonical_encoding_gives_the_bytes_of_the_walk() -> None:
-    # the generated per-class encoder (canonical) against the definition (walk), on random messages
-    # of every signed type, rclpy and rosbags alike, so no tag changes
-    rng = random.Random(7)
-    types = sorted({s.msgtype for s in STREAMS} | {"skijump_interfaces/msg/Tick", "skijump_interfaces/msg/StepAck",
-                                                   "skijump_interfaces/msg/ClockStatus"})  # fmt: skip
-    for msgtype in types:
-        for _ in range(20):
+def _signed_types() -> list[str]:
+    return sorted({s.msgtype for s in STREAMS} | {"skijump_interfaces/msg/Tick", "skijump_interfaces/msg/StepAck",
+                                                  "skijump_interfaces/msg/ClockStatus"})  # fmt: skip
+
+
+def _random_messages(rng: random.Random, count: int = 20):
+    for msgtype in _signed_types():
+        for _ in range(count):
             msg = _random_fill(message_class(msgtype)(), rng)
             if msgtype.endswith("GearState"):
                 msg.legs = [_random_fill(GearLeg(), rng) for _ in range(3)]  # nose, right, left
-            assert canonical(msg) == walk(msg), msgtype
-            assert canonical(_as_rosbags(msg, msgtype)) == walk(msg), msgtype
+            yield msgtype, msg
+
+
+def test_signed_bytes_are_rosbags_encoding_of_the_signed_message_and_verify_as_bytes_and_decoded() -> None:
+    # a node publishes signed_cdr's bytes; they must be exactly what rosbags encodes for the message
+    # with its tag (readers of any library decode them), and the tag must verify on the bytes as
+    # they came (the fast path) and on the message decoded from them (the path for other encoders)
+    rng = random.Random(7)
+    signer = Signer(KEY, "run-a")
+    for msgtype, msg in _random_messages(rng):
+        plain = _as_rosbags(msg, msgtype)
+        data = signer.signed_cdr("/t", plain)
+        signed = signer.sign("/t", _as_rosbags(msg, msgtype))
+        assert data == bytes(typestore().serialize_cdr(signed, msgtype)), msgtype
+        decoded = typestore().deserialize_cdr(data, msgtype)
+        assert decoded.auth == signed.auth and signer.problem("/t", decoded, data) is None, msgtype
+        assert signer.problem("/t", decoded) is None, msgtype
+        assert signer.problem("/t", signer.sign("/t", msg)) is None, msgtype  # an rclpy message signed alike
+
+
+def test_a_changed_byte_verifies_only_when_the_message_is_the_same() -> None:
+    # the tag covers the field values: a change of any byte before it that changes the decoded
+    # message is refused; one that does not (a padding byte, the encapsulation header's options)
+    # is the same message, and verifies
+    signer = Signer(KEY, "run-a")
+    msgtype = "skijump_interfaces/msg/AircraftState"
+    data = signer.signed_cdr("/aircraft/state", _as_rosbags(_state(), msgtype))
+    original = typestore().deserialize_cdr(data, msgtype)
+    same = 0
+    for i in range(len(data) - 69):
+        forged = bytearray(data)
+        forged[i] ^= 0x01
+        try:
+            msg = typestore().deserialize_cdr(bytes(forged), msgtype)
+        except Exception:  # not a message any more (a length or the header): a reader drops it as such
+            continue
+        why = signer.problem("/aircraft/state", msg, bytes(forged))
+        if msg == original:
+            same += 1
+            assert why is None, i
+        else:
+            assert why is not None, i
+    assert same >= 2  # the options bytes at least: both branches ran
+
+
+def test_rclpy_serialized_bytes_verify_through_the_decoded_message() -> None:
+    # a console signs an rclpy message and rclpy serializes it (padding as it finds it): the tag is
+    # over the canonical encoding, so it verifies whatever the padding bytes are
+    signer = Signer(KEY, "run-a")
+    msg = signer.sign("/aircraft/state", _state())
+    data = bytearray(serialize_message(msg))
+    # a padding byte: after the 4-byte header, stamp 8, frame_id's length 4 and "carrier" with its
+    # NUL 8 come to 20; the step (uint64) is aligned to 24
+    data[4 + 20] ^= 0xFF
+    decoded = typestore().deserialize_cdr(bytes(data), "skijump_interfaces/msg/AircraftState")
+    assert decoded == _as_rosbags(msg, "skijump_interfaces/msg/AircraftState")
+    assert signer.problem("/aircraft/state", decoded, bytes(data)) is None
 
 
 def test_a_signed_message_verifies_and_any_change_or_another_run_does_not() -> None:

@@ -4,29 +4,33 @@ A run has an id (random, chosen by the clock) and a scenario hash (SHA-256 of th
 scenario, defaults filled in). With a run key (32 random bytes in a file of mode 0600: generated
 per run by the launcher, or shared with ``--key FILE``; its path reaches the nodes as
 ``SKIJUMP_KEY_FILE``, never the key itself), every lockstep and data message carries
-``auth`` = HMAC-SHA256(key, topic + canonical encoding of every other field, run id and step
-included); registration requests and replies carry proofs of the key. A message whose tag does not
-verify is dropped and counted. Without a key, tags are empty and nothing is verified (the run id
-still keeps runs apart).
+``auth`` = HMAC-SHA256(key, topic + NUL + the canonical encoding of every other field, run id and
+step included), in hex; registration requests and replies carry proofs of the key. A message whose
+tag does not verify is dropped and counted. Without a key, tags are empty and nothing is verified
+(the run id still keeps runs apart).
 
-The canonical encoding walks the message's fields in definition order (rclpy messages and rosbags
-messages alike), so a tag does not depend on CDR padding or on the library that decoded it.
+The canonical encoding is the message's CDR as rosbags encodes it (:func:`skijump.record.messages.to_cdr`:
+little endian, alignment padding zeroed, so a function of the field values alone, whichever
+library built or decoded the message), up to the ``auth`` field, which is the last field of every
+signed type. So the bytes a node publishes (:meth:`Signer.signed_cdr`) are the canonical encoding
+followed by the tag, and a reader checks a tag on the bytes it received, without encoding
+anything (:meth:`Signer.problem` given the bytes); bytes from another encoder (rclpy's serializer
+leaves the padding as it finds it) are checked by encoding the decoded message.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import hmac
 import os
 import secrets
 import stat
 import struct
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from skijump.errors import ConfigError
+from skijump.record.messages import to_cdr
 
 KEY_ENV = "SKIJUMP_KEY_FILE"
 KEY_BYTES = 32
@@ -71,163 +75,29 @@ def key_from_env() -> bytes | None:
     return read_key(Path(path)) if path else None
 
 
-_FIELDS: dict[type, tuple[str, ...]] = {}  # message class -> its field names in definition order
+_EMPTY = struct.pack("<I", 1) + b"\0"  # CDR of an empty string: its length with the NUL, the NUL
+TAG_CHARS = 64  # an HMAC-SHA256 in hex
+_TAG_LENGTH = struct.pack("<I", TAG_CHARS + 1)
+_TAGGED = len(_TAG_LENGTH) + TAG_CHARS + 1  # bytes of a tagged auth field at the end of the CDR
 
 
-def _field_names(cls: type, msg: Any) -> tuple[str, ...]:
-    names = _FIELDS.get(cls)
-    if names is None:
-        if hasattr(msg, "get_fields_and_field_types"):  # rclpy
-            names = tuple(msg.get_fields_and_field_types())
-        else:  # rosbags: constants (upper case in ROS) and __msgtype__ are dataclass fields too; ROS field names are lower case
-            names = tuple(f.name for f in dataclasses.fields(msg) if f.name == f.name.lower() and not f.name.startswith("__"))
-        _FIELDS[cls] = names
-    return names
+def canonical(msg: Any) -> bytes:
+    """The canonical encoding of a message (rosbags' or rclpy's): its CDR bytes as rosbags encodes
+    them, up to the ``auth`` field (its last)."""
+    auth = msg.auth
+    msg.auth = ""
+    try:
+        return to_cdr(msg)[: -len(_EMPTY)]
+    finally:
+        msg.auth = auth
 
 
-_PACK_D = struct.Struct("<d").pack
-Encoder = Callable[[Any, list[bytes]], None]
-_ENCODERS: dict[type, Encoder] = {}  # value class -> how it is encoded (chosen once per class, below)
-
-
-def _encode(value: Any, out: list[bytes]) -> None:
-    cls = type(value)
-    enc = _ENCODERS.get(cls)
-    if enc is None:
-        enc = _ENCODERS[cls] = _encoder(cls, value)
-    enc(value, out)
-
-
-def _encoder(cls: type, value: Any) -> Encoder:
-    """The encoding of every value of ``value``'s class: booleans T/F, integers ``i<decimal>;``,
-    floats ``d<float64 LE>``, strings ``s<bytes>:<UTF-8>``, sequences ``[<n>:`` and their items,
-    messages ``{`` their fields in definition order ``}``, numpy scalars as the Python value."""
-    if isinstance(value, bool):
-        return lambda v, out: out.append(b"T" if v else b"F")
-    if isinstance(value, int):
-        return lambda v, out: out.append(b"i" + str(v).encode() + b";")
-    if isinstance(value, float):
-        return lambda v, out: out.append(b"d" + _PACK_D(v))
-    if isinstance(value, str):
-
-        def text(v: str, out: list[bytes]) -> None:
-            data = v.encode("utf-8")
-            out.append(b"s" + str(len(data)).encode() + b":" + data)
-
-        return text
-    if isinstance(value, list | tuple) or cls.__name__ in ("ndarray", "array"):
-        as_list = (lambda v: v.tolist()) if cls.__name__ == "ndarray" else list  # numpy items as Python values
-
-        def sequence(v: Any, out: list[bytes]) -> None:
-            items = as_list(v)
-            out.append(b"[" + str(len(items)).encode() + b":")
-            for item in items:
-                _encode(item, out)
-
-        return sequence
-    if _is_msg(value):
-        names = _field_names(cls, value)
-
-        def message(v: Any, out: list[bytes]) -> None:
-            out.append(b"{")
-            for name in names:
-                _encode(getattr(v, name), out)
-            out.append(b"}")
-
-        return message
-    return lambda v, out: _encode(v.item(), out)  # numpy scalars of a rosbags message
-
-
-def _is_msg(value: Any) -> bool:
-    return hasattr(value, "get_fields_and_field_types") or dataclasses.is_dataclass(value)
-
-
-def walk(msg: Any, skip: str = "auth") -> bytes:
-    """The canonical encoding by walking the value (its definition; :func:`canonical` is the same
-    bytes, faster): the message's fields but ``skip`` in definition order, unambiguously encoded."""
-    out: list[bytes] = [b"{"]
-    for name in _field_names(type(msg), msg):
-        if name != skip:
-            _encode(getattr(msg, name), out)
-    out.append(b"}")
-    return b"".join(out)
-
-
-def _text(v: str) -> bytes:
-    data = v.encode("utf-8")
-    return b"s%d:%s" % (len(data), data)
-
-
-def _walked(v: Any) -> bytes:
-    out: list[bytes] = []
-    _encode(v, out)
-    return b"".join(out)
-
-
-def _plan(value: Any, path: str, parts: list[tuple[bool, str]]) -> None:
-    """Append to ``parts`` how to encode ``value`` (reached as ``path`` from the message ``m``) as
-    :func:`_encode` does: (True, a float's path) or (False, an expression giving bytes)."""
-    cls = type(value)
-    if cls is float:
-        parts.append((True, path))
-    elif cls is bool:
-        parts.append((False, f'(b"T" if {path} else b"F")'))
-    elif cls is int:
-        parts.append((False, f'b"i%d;" % {path}'))
-    elif cls is str:
-        parts.append((False, f"_text({path})"))
-    elif _is_msg(value):
-        parts.append((False, 'b"{"'))
-        for name in _field_names(cls, value):
-            _plan(getattr(value, name), f"{path}.{name}", parts)
-        parts.append((False, 'b"}"'))
-    else:  # sequences, numpy values: walked, whatever they hold
-        parts.append((False, f"_walked({path})"))
-
-
-_CANONICAL: dict[type, Callable[[Any], bytes]] = {}  # message class -> its encoder (tag field skipped)
-
-
-def _compiled(cls: type, msg: Any) -> Callable[[Any], bytes]:
-    """The canonical encoding of ``cls`` messages as one generated function (the fields, and the
-    class of each scalar, taken from the first message: a message class's scalar fields hold one
-    class of value, rclpy and rosbags alike). Each run of floats is packed at once."""
-    parts: list[tuple[bool, str]] = [(False, 'b"{"')]
-    for name in _field_names(cls, msg):
-        if name != "auth":
-            _plan(getattr(msg, name), f"m.{name}", parts)
-    parts.append((False, 'b"}"'))
-    env: dict[str, Any] = {"_text": _text, "_walked": _walked, "_D": b"d"}
-    exprs: list[str] = []
-    run: list[str] = []
-    for is_float, code in [*parts, (False, "")]:
-        if is_float:
-            run.append(code)
-            continue
-        if run:
-            env[f"_F{len(run)}"] = struct.Struct("<" + "cd" * len(run)).pack
-            exprs.append(f"_F{len(run)}({', '.join(f'_D, {f}' for f in run)})")
-            run = []
-        if code:
-            exprs.append(code)
-    source = "def encode(m):\n    return b''.join((" + ", ".join(exprs) + ",))\n"
-    exec(compile(source, f"<canonical {cls.__name__}>", "exec"), env)
-    return env["encode"]
-
-
-def canonical(msg: Any, skip: str = "auth") -> bytes:
-    """The message's fields (but ``skip``) in definition order, unambiguously encoded (:func:`walk`)."""
-    if skip != "auth":
-        return walk(msg, skip)
-    cls = type(msg)
-    enc = _CANONICAL.get(cls)
-    if enc is None:
-        enc = _CANONICAL[cls] = _compiled(cls, msg)
-    return enc(msg)
+def _mac(key: bytes, topic: str, encoded: bytes) -> str:
+    return hmac.new(key, topic.encode() + b"\0" + encoded, hashlib.sha256).hexdigest()
 
 
 def tag(key: bytes, topic: str, msg: Any) -> str:
-    return hmac.new(key, topic.encode() + b"\0" + canonical(msg), hashlib.sha256).hexdigest()
+    return _mac(key, topic, canonical(msg))
 
 
 def proof(key: bytes, *parts: str) -> str:
@@ -247,15 +117,33 @@ class Signer:
         self.run_id = run_id
 
     def sign(self, topic: str, msg: Any) -> Any:
+        """``msg`` with this run's id and its tag (the message is changed)."""
         msg.run_id = self.run_id
         msg.auth = tag(self.key, topic, msg) if self.key is not None else ""
         return msg
 
-    def problem(self, topic: str, msg: Any) -> str | None:
-        """Why ``msg`` is not this run's (None if it is)."""
+    def signed_cdr(self, topic: str, msg: Any) -> bytes:
+        """The CDR bytes of ``msg`` with this run's id and its tag, encoded once (``msg`` keeps
+        an empty ``auth``): the canonical encoding, then the tag as the last string."""
+        msg.run_id, msg.auth = self.run_id, ""
+        data = to_cdr(msg)
+        if self.key is None:
+            return data
+        encoded = data[: -len(_EMPTY)]
+        return encoded + _TAG_LENGTH + _mac(self.key, topic, encoded).encode() + b"\0"
+
+    def problem(self, topic: str, msg: Any, data: bytes | None = None) -> str | None:
+        """Why ``msg`` is not this run's (None if it is); ``data``: the CDR bytes it was decoded
+        from, whose tag is checked as they are when they end in one."""
         if msg.run_id != self.run_id:
             return f"it belongs to another run (id {msg.run_id[:32]!r}, this run {self.run_id!r})"
-        if self.key is not None and not verify(tag(self.key, topic, msg), str(msg.auth)):
+        if self.key is None:
+            return None
+        auth = str(msg.auth)
+        tagged = data is not None and len(auth) == TAG_CHARS and data[-_TAGGED : -TAG_CHARS - 1] == _TAG_LENGTH
+        if tagged and verify(_mac(self.key, topic, data[:-_TAGGED]), auth):  # type: ignore[index]
+            return None  # the bytes are the canonical encoding and its tag (a node's, or rosbags')
+        if not verify(tag(self.key, topic, msg), auth):
             return "its authentication tag does not verify under the run key"
         return None
 

@@ -29,7 +29,7 @@ from skijump.models.states import (
     PilotInput,
     WindSample,
 )
-from skijump.record.messages import message_type, point, time_msg, vector3
+from skijump.record.messages import message_type, msgtype_of, point, time_msg, vector3
 from skijump.record.steptable import Stream
 from skijump.units import NS_PER_S
 
@@ -54,7 +54,7 @@ ENUMS = {
 
 def _type_name(msg) -> str:
     """``LaunchCommand`` for an rclpy message or a rosbags one (``skijump_interfaces/msg/LaunchCommand``)."""
-    return str(getattr(msg, "__msgtype__", type(msg).__name__)).rsplit("/", 1)[-1]
+    return msgtype_of(msg).rsplit("/", 1)[-1]
 
 
 def enum_problem(msg) -> str | None:

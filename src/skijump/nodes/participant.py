@@ -60,7 +60,7 @@ class RecordedPublisher(SignedPublisher):
         self._pending = pending
 
     def publish(self, msg: Any) -> None:
-        data = to_cdr(self._signer.sign(self._topic, msg))
+        data = self._signer.signed_cdr(self._topic, msg)
         self._pub.publish(data)
         self._pending.append((self._topic, data))
 
@@ -104,7 +104,7 @@ class LockstepNode(Completion, Node):
         self._pending: list[tuple[str, bytes]] = []  # (topic, CDR) published since the last bundle
         self._output_types: list[str] = []  # message type of every output stream
         self._bundle_pub: Any = None  # created with the first output stream
-        self._bundled: dict[str, dict[str, tuple[str, Callable[[Any], object]]]] = {}  # bundle topic -> topic -> (type, handler)
+        self._bundled: dict[str, dict[str, tuple[str, Callable[[Any, bytes], object]]]] = {}  # bundle topic -> topic -> (type, handler)
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
         self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
         self.create_subscription(ClockStatus, topics.STATUS, self._on_status, topics.STATUS_QOS)
@@ -182,27 +182,28 @@ class LockstepNode(Completion, Node):
         it from its producer's bundles instead of the topic."""
         self.gate.declare(name, lag, on_final)
 
-        def on_msg(msg: Any) -> None:
-            if self.accept_input(name, topic, msg):
+        def on_msg(msg: Any, data: bytes) -> None:
+            if self.accept_input(name, topic, msg, data):
                 self._run_ready()
 
         (self.subscribe_bundled if bundled else self.subscribe_raw)(topic, msgtype, on_msg)
 
-    def subscribe_raw(self, topic: str, msgtype: str, handle: Callable[[Any], object]) -> None:
-        """Subscribe to ``topic``, taking the serialized message and decoding it with rosbags (about
-        half the time of rclpy's message objects, and the tag check on them too), once registered."""
+    def subscribe_raw(self, topic: str, msgtype: str, handle: Callable[[Any, bytes], object]) -> None:
+        """Subscribe to ``topic``, taking the serialized message, decoding it with rosbags (about
+        half the time of rclpy's message objects) and handing the message and its bytes (whose tag
+        is checked as they are) to ``handle``, once registered."""
         cls = message_class(msgtype)
 
         def on_raw(data: bytes) -> None:
             if self.until_registered(lambda: on_raw(data)):
-                handle(from_cdr(data, msgtype))
+                handle(from_cdr(data, msgtype), data)
 
         self.create_subscription(cls, topic, on_raw, topics.DATA_QOS, raw=True)
         self._data_inputs.append((topic, msgtype))
 
-    def subscribe_bundled(self, topic: str, msgtype: str, handle: Callable[[Any], object]) -> None:
+    def subscribe_bundled(self, topic: str, msgtype: str, handle: Callable[[Any, bytes], object]) -> None:
         """Take the messages of a stream on ``topic`` from its producer's bundles, each decoded with
-        rosbags and handed to ``handle`` in publication order, once registered."""
+        rosbags and handed to ``handle`` with its bytes in publication order, once registered."""
         where = bundle_of(topic)
         if where not in self._bundled:
             self._bundled[where] = {}
@@ -210,8 +211,8 @@ class LockstepNode(Completion, Node):
         self._bundled[where][topic] = (msgtype, handle)
         self._data_inputs.append((topic, msgtype))
 
-    def _unbundler(self, where: str, handlers: dict[str, tuple[str, Callable[[Any], object]]]) -> Callable[[Any], None]:
-        def on_bundle(bundle: Any) -> None:
+    def _unbundler(self, where: str, handlers: dict[str, tuple[str, Callable[[Any, bytes], object]]]) -> Callable[[Any, bytes], None]:
+        def on_bundle(bundle: Any, _data: bytes) -> None:
             try:
                 parts = unpack(bundle.topics, bundle.sizes.tolist(), bundle.data.tobytes())
             except MalformedBundle as exc:
@@ -227,7 +228,7 @@ class LockstepNode(Completion, Node):
                 except Exception as exc:  # rosbags raises several kinds on bytes that are not the type
                     self.drop_foreign(where, f"a message for {topic} that is not a {msgtype} ({exc})")
                     continue
-                handle(msg)
+                handle(msg, part)
 
         return on_bundle
 
@@ -237,12 +238,13 @@ class LockstepNode(Completion, Node):
             self._bundle_pub.publish(Bundle(**pack(self._pending)))
             self._pending.clear()
 
-    def accept_input(self, name: str, topic: str, msg: Any, verified: bool = False) -> bool:
-        """Hold ``msg`` as input ``name`` of its step, or drop it as foreign: an out-of-range
-        enumeration, a step already past or beyond the run, or a second, different message for a
-        step (the first is kept: without a run key the two cannot be told apart)."""
-        step = int(msg.step)  # ``verified``: run id and tag were checked by the caller
-        why = (None if verified else self.signer.problem(topic, msg)) or enum_problem(msg)
+    def accept_input(self, name: str, topic: str, msg: Any, data: bytes | None = None, verified: bool = False) -> bool:
+        """Hold ``msg`` (decoded from ``data``) as input ``name`` of its step, or drop it as
+        foreign: not this run's, an out-of-range enumeration, a step already past or beyond the
+        run, or a second, different message for a step (the first is kept: without a run key the
+        two cannot be told apart). ``verified``: run id and tag were checked by the caller."""
+        step = int(msg.step)
+        why = (None if verified else self.signer.problem(topic, msg, data)) or enum_problem(msg)
         if why is None and not self.gate.last_step - self.gate.inputs[name][0] < step <= self._final_step:
             why = f"step {step} is impossible now (last step done {self.gate.last_step}, final {self._final_step})"
         held = self.gate.held[name].get(step)

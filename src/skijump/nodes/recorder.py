@@ -113,8 +113,8 @@ class RecorderNode(LockstepNode):
         """What to do with a message of stream ``name`` (decoded by rosbags)."""
         held = self.many.get(name)
 
-        def on_msg(msg: Any) -> None:
-            why = self.signer.problem(topic, msg)
+        def on_msg(msg: Any, data: bytes) -> None:
+            why = self.signer.problem(topic, msg, data)
             if why is not None:
                 self.drop_foreign(topic, why)
                 return

@@ -55,9 +55,19 @@ def point(a: Any) -> Any:
     return Point(x=float(a[0]), y=float(a[1]), z=float(a[2]))
 
 
+def msgtype_of(msg: Any) -> str:
+    """The type ("package/msg/Name") of a rosbags message or an rclpy one."""
+    msgtype = getattr(msg, "__msgtype__", None)
+    if msgtype is None:  # rclpy: package.msg._module.Name
+        cls = type(msg)
+        msgtype = f"{cls.__module__.split('.', 1)[0]}/msg/{cls.__name__}"
+    return str(msgtype)
+
+
 def to_cdr(msg: Any) -> bytes:
-    """The CDR bytes (little endian, padding zeroed) of a message of the type store."""
-    return bytes(typestore().serialize_cdr(msg, msg.__msgtype__))
+    """The CDR bytes (little endian, padding zeroed) of a message of the type store (rosbags'
+    encoder reads an rclpy message too, slower)."""
+    return bytes(typestore().serialize_cdr(msg, msgtype_of(msg)))
 
 
 def from_cdr(data: bytes, msgtype: str) -> Any:
