@@ -87,6 +87,25 @@ def test_signed_bytes_are_rosbags_encoding_of_the_signed_message_and_verify_as_b
         assert signer.problem("/t", signer.sign("/t", msg)) is None, msgtype  # an rclpy message signed alike
 
 
+def test_a_nodes_bytes_verify_as_they_are_even_padded_by_the_transport(monkeypatch: pytest.MonkeyPatch) -> None:
+    # the reader of a node's bytes must not encode anything (the point of the fast path): with the
+    # canonical encoding disabled, the bytes as published verify, and so do they with the 1-3 zeros
+    # Fast DDS appends between processes to make a payload a multiple of 4 bytes (353 -> 356 seen)
+    from skijump.nodes import auth
+
+    signer = Signer(KEY, "run-a")
+    msgtype = "skijump_interfaces/msg/AircraftState"
+    data = signer.signed_cdr("/aircraft/state", _as_rosbags(_state(), msgtype))
+    msg = typestore().deserialize_cdr(data, msgtype)
+
+    def encode_nothing(_msg: Any) -> bytes:
+        raise AssertionError("the tag was checked by encoding the message")
+
+    monkeypatch.setattr(auth, "canonical", encode_nothing)
+    for pad in range(4):
+        assert signer.problem("/aircraft/state", msg, data + bytes(pad)) is None, pad
+
+
 def test_a_changed_byte_verifies_only_when_the_message_is_the_same() -> None:
     # the tag covers the field values: a change of any byte before it that changes the decoded
     # message is refused; one that does not (a padding byte, the encapsulation header's options)

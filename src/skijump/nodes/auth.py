@@ -92,6 +92,16 @@ def canonical(msg: Any) -> bytes:
         msg.auth = auth
 
 
+def _tagged_end(data: bytes) -> int:
+    """Where the CDR of a tagged message ends in ``data`` (0: it does not end in a tag). The
+    transport pads a serialized message to a multiple of 4 bytes with up to 3 zeros; a tag's last
+    character is never a zero byte, so the message ends one byte (its NUL) after the last non-zero."""
+    end = len(data.rstrip(b"\0")) + 1
+    if not 0 <= len(data) - end <= 3 or data[end - _TAGGED : end - TAG_CHARS - 1] != _TAG_LENGTH:
+        return 0
+    return end
+
+
 def _mac(key: bytes, topic: str, encoded: bytes) -> str:
     return hmac.new(key, topic.encode() + b"\0" + encoded, hashlib.sha256).hexdigest()
 
@@ -140,9 +150,10 @@ class Signer:
         if self.key is None:
             return None
         auth = str(msg.auth)
-        tagged = data is not None and len(auth) == TAG_CHARS and data[-_TAGGED : -TAG_CHARS - 1] == _TAG_LENGTH
-        if tagged and verify(_mac(self.key, topic, data[:-_TAGGED]), auth):  # type: ignore[index]
-            return None  # the bytes are the canonical encoding and its tag (a node's, or rosbags')
+        if data is not None and len(auth) == TAG_CHARS:
+            end = _tagged_end(data)
+            if end and verify(_mac(self.key, topic, data[: end - _TAGGED]), auth):
+                return None  # the bytes are the canonical encoding and its tag (a node's, or rosbags')
         if not verify(tag(self.key, topic, msg), auth):
             return "its authentication tag does not verify under the run key"
         return None
