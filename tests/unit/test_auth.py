@@ -106,6 +106,26 @@ def test_a_nodes_bytes_verify_as_they_are_even_padded_by_the_transport(monkeypat
         assert signer.problem("/aircraft/state", msg, data + bytes(pad)) is None, pad
 
 
+@pytest.mark.parametrize("key", [KEY, None])
+def test_bytes_cut_for_the_bag_are_rosbags_encoding_of_the_message_without_run_id_and_tag(key: bytes | None) -> None:
+    # the recorder writes these instead of encoding the message again: they must be exactly the
+    # bytes the in-process run writes (rosbags' encoding with run_id and auth empty), for every
+    # signed type and with the transport's padding; bytes of another run, or with another tag, are not cut
+    rng = random.Random(11)
+    signer = Signer(key, "0123456789abcdef")  # a run id as the clock makes them (16 hex digits)
+    for msgtype, msg in _random_messages(rng, 5):
+        plain = _as_rosbags(msg, msgtype)
+        data = signer.signed_cdr("/t", plain)
+        auth = typestore().deserialize_cdr(data, msgtype).auth
+        plain.run_id = plain.auth = ""
+        expected = bytes(typestore().serialize_cdr(plain, msgtype))
+        for pad in range(4):
+            assert signer.unsigned_cdr(data + bytes(pad), auth) == expected, (msgtype, pad)
+        assert Signer(key, "fedcba9876543210").unsigned_cdr(data, auth) is None
+        if key is not None:
+            assert signer.unsigned_cdr(data, "0" * 64) is None
+
+
 def test_a_changed_byte_verifies_only_when_the_message_is_the_same() -> None:
     # the tag covers the field values: a change of any byte before it that changes the decoded
     # message is refused; one that does not (a padding byte, the encapsulation header's options)

@@ -75,7 +75,14 @@ def key_from_env() -> bytes | None:
     return read_key(Path(path)) if path else None
 
 
-_EMPTY = struct.pack("<I", 1) + b"\0"  # CDR of an empty string: its length with the NUL, the NUL
+def _cdr_string(text: str) -> bytes:
+    """A string in CDR: its length with the NUL (uint32, little endian), its bytes, the NUL."""
+    data = text.encode("utf-8")
+    return struct.pack("<I", len(data) + 1) + data + b"\0"
+
+
+_EMPTY = _cdr_string("")
+_NO_IDS = _EMPTY + bytes(-len(_EMPTY) % 4) + _EMPTY  # run_id and auth empty (the second length aligned to 4)
 TAG_CHARS = 64  # an HMAC-SHA256 in hex
 _TAG_LENGTH = struct.pack("<I", TAG_CHARS + 1)
 _TAGGED = len(_TAG_LENGTH) + TAG_CHARS + 1  # bytes of a tagged auth field at the end of the CDR
@@ -141,6 +148,22 @@ class Signer:
             return data
         encoded = data[: -len(_EMPTY)]
         return encoded + _TAG_LENGTH + _mac(self.key, topic, encoded).encode() + b"\0"
+
+    def unsigned_cdr(self, data: bytes, auth: str) -> bytes | None:
+        """The bytes of a message of this run with its run id and tag emptied, cut from ``data``
+        (in rosbags' encoding, as a node publishes them, with ``auth`` as its tag), or None when
+        ``data`` does not end in this run's id and that tag. The two are the message's last
+        fields, so nothing before them moves: the result is rosbags' encoding of the message with
+        both empty, without encoding it."""
+        ids = _cdr_string(self.run_id)
+        suffix = ids + bytes(-len(ids) % 4) + _cdr_string(auth)
+        for end in range(len(data), max(len(data) - 4, 0), -1):  # the transport's padding: up to 3 zeros
+            start = end - len(suffix)
+            if start % 4 == 0 and data.endswith(suffix, 0, end):  # a string's length is aligned to 4
+                return data[:start] + _NO_IDS
+            if data[end - 1] != 0:
+                break
+        return None
 
     def problem(self, topic: str, msg: Any, data: bytes | None = None) -> str | None:
         """Why ``msg`` is not this run's (None if it is); ``data``: the CDR bytes it was decoded

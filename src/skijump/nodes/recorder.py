@@ -104,6 +104,9 @@ class RecorderNode(LockstepNode):
                 self.gate.declare(s.name, 0, s.name in AT_FINAL)
             self.subscribe_bundled(s.topic, s.msgtype, self._receiver(s.name, s.topic))
         self.gate.extra = self._many_held
+        # id of a held stream message -> its bytes for the bag, cut from the bytes received (run id
+        # and tag emptied) when they are a node's, so that they need not be encoded again
+        self._cdr: dict[int, bytes] = {}
         self.scene = SceneStream(scenario, self._dt_ns)
         self.derived_pubs = {topic: self.create_publisher(message_class(DERIVED[topic]), topic, qos)
                              for topic, qos in DERIVED_QOS.items()}
@@ -118,12 +121,15 @@ class RecorderNode(LockstepNode):
             if why is not None:
                 self.drop_foreign(topic, why)
                 return
+            cdr = self.signer.unsigned_cdr(data, msg.auth)
             msg.run_id = msg.auth = ""  # verified: recorded without them (bags do not depend on the run)
             if held is None:
                 if self.accept_input(name, topic, msg, verified=True):
+                    self._keep_cdr(msg, cdr)
                     self._run_ready()
             elif self.gate.last_step < int(msg.step) <= self._final_step:
                 held.setdefault(int(msg.step), []).append(msg)
+                self._keep_cdr(msg, cdr)
                 if getattr(msg, "kind", None) == END_EVENT:  # the aircraft's last step: the run's final
                     self.gate.end_at(int(msg.step))
                 self._run_ready()
@@ -131,6 +137,10 @@ class RecorderNode(LockstepNode):
                 self.drop_foreign(topic, f"a message for step {msg.step}, which is past or beyond the run")
 
         return on_msg
+
+    def _keep_cdr(self, msg: Any, cdr: bytes | None) -> None:
+        if cdr is not None:
+            self._cdr[id(msg)] = cdr
 
     def _announced(self, name: str, step: int) -> Any:
         """The message announcing how many messages of the many-stream ``name`` step ``step`` has."""
@@ -151,7 +161,8 @@ class RecorderNode(LockstepNode):
 
     def _write(self, topic: str, time_ns: int, msg: Any) -> bytes:
         """Record a message (and serve it live); returns its CDR bytes."""
-        cdr = self.bag.write_message(topic, time_ns, msg)
+        cdr = self._cdr.pop(id(msg), None)
+        cdr = self.bag.write_message(topic, time_ns, msg) if cdr is None else self.bag.write_cdr(topic, time_ns, cdr)
         if self.live is not None:
             self.live.log(topic, time_ns, cdr)
         return cdr
@@ -172,6 +183,8 @@ class RecorderNode(LockstepNode):
             if len(got) > announced:  # more than announced: the surplus is someone else's
                 self.drop_foreign(s.topic, f"{len(got)} messages for step {step}, {announced} announced; "
                                            f"recorded the first {announced}")  # fmt: skip
+                for m in got[announced:]:
+                    self._cdr.pop(id(m), None)
             for m in got[:announced]:
                 write(s.topic, stamp_ns(m), m)
         t = self.step_time(step)  # the records' time field; the standard messages are stamped t_k (ns)

@@ -109,15 +109,18 @@ class BagWriter:
         msgtype = self._conns[topic].msgtype
         return self.write_message(topic, time_ns, typestore().deserialize_cdr(cdr, msgtype))
 
+    def write_cdr(self, topic: str, time_ns: int, cdr: bytes) -> bytes:
+        """Write bytes already in rosbags' encoding (:func:`skijump.record.messages.to_cdr`, or cut
+        from such bytes) as they are; returns them."""
+        self._writer.write(self._conns[topic], time_ns, cdr)
+        self.counts[topic] += 1
+        return cdr
+
     def write_message(self, topic: str, time_ns: int, msg: Any) -> bytes:
         """Write a message of the type store (:mod:`skijump.record.messages`; rosbags' encoder reads
         an rclpy one too, slower): its bytes equal those of :meth:`write`, padding zeroed.
         Returns the CDR bytes written (for a live view, or to publish)."""
-        conn = self._conns[topic]
-        data = bytes(typestore().serialize_cdr(msg, conn.msgtype))
-        self._writer.write(conn, time_ns, data)
-        self.counts[topic] += 1
-        return data
+        return self.write_cdr(topic, time_ns, bytes(typestore().serialize_cdr(msg, self._conns[topic].msgtype)))
 
     def flush(self) -> None:
         """End the pending MCAP chunk and hand the file's buffer to the OS, so that everything
