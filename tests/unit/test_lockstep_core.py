@@ -147,6 +147,7 @@ def test_gate_runs_granted_steps_as_their_inputs_arrive() -> None:
     gate.on_input("state", 3, "s3")
     gate.take()
     assert not gate.ready()  # step 4 is not granted
+    assert gate.held == {"deck": {4: "d4"}, "state": {3: "s3"}}  # only what later steps need
     with pytest.raises(LockstepError, match="arrived twice"):
         gate.on_input("deck", 5, "x")
         gate.on_input("deck", 5, "y")
@@ -167,6 +168,7 @@ def test_gate_at_the_final_step_awaits_and_hands_over_only_its_inputs() -> None:
     assert gate.ready()
     assert gate.take() == ((2, True), {"deck": "d2", "wind": None})
     assert gate.finished and not gate.ready()
+    assert gate.held == {"deck": {}, "wind": {}}  # the final step's unawaited wind left the gate too
 
 
 def test_a_final_grant_lowers_the_grant_and_ends_a_node_that_passed_it() -> None:

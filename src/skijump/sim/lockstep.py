@@ -287,9 +287,6 @@ class StepGate:
             raise LockstepError(f"input {name!r} for step {step} arrived twice")
         self.held[name][step] = msg
 
-    def _needed(self, final: bool) -> list[tuple[str, int]]:
-        return [(n, lag) for n, (lag, on_final) in self.inputs.items() if on_final or not final]
-
     def ready(self) -> bool:
         k = self.last_step + 1
         if k > self.granted or (self.final_known and k > self.final_step):
@@ -297,19 +294,23 @@ class StepGate:
         if self.extra is not None and not self.extra(k):
             return False
         final = k >= self.final_step
-        return all(k - lag < 0 or (k - lag) in self.held[n] for n, lag in self._needed(final))
+        for name, (lag, on_final) in self.inputs.items():
+            if (on_final or not final) and k - lag >= 0 and (k - lag) not in self.held[name]:
+                return False
+        return True
 
     def take(self) -> tuple[tuple[int, bool], dict[str, object | None]]:
-        """Consume the next step and its inputs: ((step, final), inputs by name; None for inputs
-        not held: before step 0, or not awaited at the final step)."""
-        assert self.ready()
+        """Consume the next step (call it when :meth:`ready`) and its inputs: ((step, final),
+        inputs by name; None for inputs not held: before step 0, or not awaited at the final
+        step). Every input's message of the step leaves the gate, awaited or not, so that nothing
+        older is ever held (a message for a step already taken is never accepted: the caller's
+        check)."""
         k = self.last_step + 1
         final = k >= self.final_step
-        needed = dict(self._needed(final))
-        got = {n: self.held[n].pop(k - lag, None) if n in needed else None for n, (lag, _) in self.inputs.items()}
-        for n, (lag, _) in self.inputs.items():  # drop anything older (it can no longer be used)
-            for s in [s for s in self.held[n] if s <= k - lag]:
-                del self.held[n][s]
+        got: dict[str, object | None] = {}
+        for name, (lag, on_final) in self.inputs.items():
+            msg = self.held[name].pop(k - lag, None)
+            got[name] = msg if on_final or not final else None
         self.last_step = k
         return (k, final), got
 
