@@ -22,6 +22,7 @@ def test_every_participant_sees_every_step_once_in_order(tmp_path: Path, domain_
         # 2.0 s / 0.01 s = 200 steps, plus the final tick at t = 2.0 s
         assert [e["step"] for e in log] == list(range(201))
         assert [e["t_ns"] for e in log] == [k * 10_000_000 for k in range(201)]
+        assert [e["ros_ns"] for e in log] == [e["t_ns"] for e in log]  # the node's ROS clock is the step's sim time
         assert [e["final"] for e in log] == [False] * 200 + [True]
     assert "run complete: 200 steps" in res.stdout
     assert re.search(r"\[probe_1\]", res.stdout) or n >= 1  # log lines are prefixed by node name

@@ -26,12 +26,11 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from rclpy.clock import Clock, ClockType
+from rclpy.clock import Clock, ClockType, ROSClock
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.time import Time
-from rosgraph_msgs.msg import Clock as ClockMsg
 from skijump_interfaces.msg import Bundle, ClockStatus, StepAck, Tick
 from skijump_interfaces.srv import Register
 
@@ -70,13 +69,16 @@ class LockstepNode(Completion, Node):
 
     def __init__(self, name: str, scenario: Config) -> None:
         super().__init__(name, parameter_overrides=[Parameter("use_sim_time", value=True)])
-        # Sim time comes from the lockstep ticks: each handled tick sets the node's ROS clock
-        # exactly (lossless, in order), so rclpy's own best-effort /clock subscription (depth 1) is
+        # Sim time comes from the lockstep ticks: each step sets the node's ROS clock exactly
+        # (lossless, in order), so rclpy's own best-effort /clock subscription (depth 1) is
         # dropped; /clock is still published for every other node with use_sim_time.
-        self._sim_time = self._time_source
-        if self._sim_time._clock_sub is not None:
-            self.destroy_subscription(self._sim_time._clock_sub)
-            self._sim_time._clock_sub = None
+        sim_time = self._time_source
+        if sim_time._clock_sub is not None:
+            self.destroy_subscription(sim_time._clock_sub)
+            sim_time._clock_sub = None
+        ros_clock = self.get_clock()
+        assert isinstance(ros_clock, ROSClock)  # a node's clock is ROS time
+        self._ros_clock = ros_clock
         self.scenario = scenario
         self.participant = name
         self.done = False
@@ -380,7 +382,7 @@ class LockstepNode(Completion, Node):
         while not self.done and gate.ready():
             (step, final), inputs = gate.take()
             time_ns = step * self._dt_ns
-            self._sim_time.clock_callback(ClockMsg(clock=Time(nanoseconds=time_ns).to_msg()))
+            self._ros_clock.set_ros_time_override(Time(nanoseconds=time_ns, clock_type=ClockType.ROS_TIME))
             t0, c0 = time.perf_counter(), time.thread_time()
             self.on_step(step, time_ns, inputs, final)
             self.compute_s += time.perf_counter() - t0

@@ -1,8 +1,9 @@
 """Probe participant: takes part in the lockstep and logs every step it handles.
 
 Used to check and benchmark the lockstep backbone without physics: each step it optionally busies
-itself for ``work_ms`` (wall), then writes one JSON line ``{"step", "t_ns", "final", "wall"}`` to
-``<out>/probe_<name>.jsonl`` (when ``--out`` is given).
+itself for ``work_ms`` (wall), then writes one JSON line ``{"step", "t_ns", "ros_ns", "final", "wall"}``
+to ``<out>/probe_<name>.jsonl`` (when ``--out`` is given); ``ros_ns`` is the node's ROS clock (sim
+time, set by the base class each step).
 
 Run: ``python -m skijump.nodes.probe --scenario FILE --name NAME [--out DIR]``.
 """
@@ -35,7 +36,8 @@ class ProbeNode(LockstepNode):
             while time.perf_counter() < end:
                 pass
         if self.log is not None:
-            self.log.write(json.dumps({"step": step, "t_ns": time_ns, "final": final, "wall": time.time()}) + "\n")
+            line = {"step": step, "t_ns": time_ns, "ros_ns": self.get_clock().now().nanoseconds, "final": final, "wall": time.time()}
+            self.log.write(json.dumps(line) + "\n")
             if final:
                 self.log.flush()
 
