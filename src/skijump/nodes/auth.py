@@ -83,9 +83,19 @@ def _cdr_string(text: str) -> bytes:
 
 _EMPTY = _cdr_string("")
 _NO_IDS = _EMPTY + bytes(-len(_EMPTY) % 4) + _EMPTY  # run_id and auth empty (the second length aligned to 4)
-TAG_CHARS = 64  # an HMAC-SHA256 in hex
-_TAG_LENGTH = struct.pack("<I", TAG_CHARS + 1)
-_TAGGED = len(_TAG_LENGTH) + TAG_CHARS + 1  # bytes of a tagged auth field at the end of the CDR
+
+
+def _suffix_start(data: bytes, suffix: bytes) -> int:
+    """Where ``suffix`` (a message's last fields in CDR, from a string's length, which is aligned
+    to 4) starts in ``data``, the message's bytes as the transport delivered them: it pads a
+    serialized message to a multiple of 4 bytes with up to 3 zeros. -1 if ``data`` does not end in it."""
+    for end in range(len(data), max(len(data) - 4, 0), -1):
+        start = end - len(suffix)
+        if start % 4 == 0 and data.endswith(suffix, 0, end):
+            return start
+        if data[end - 1] != 0:
+            break
+    return -1
 
 
 def canonical(msg: Any) -> bytes:
@@ -97,16 +107,6 @@ def canonical(msg: Any) -> bytes:
         return to_cdr(msg)[: -len(_EMPTY)]
     finally:
         msg.auth = auth
-
-
-def _tagged_end(data: bytes) -> int:
-    """Where the CDR of a tagged message ends in ``data`` (0: it does not end in a tag). The
-    transport pads a serialized message to a multiple of 4 bytes with up to 3 zeros; a tag's last
-    character is never a zero byte, so the message ends one byte (its NUL) after the last non-zero."""
-    end = len(data.rstrip(b"\0")) + 1
-    if not 0 <= len(data) - end <= 3 or data[end - _TAGGED : end - TAG_CHARS - 1] != _TAG_LENGTH:
-        return 0
-    return end
 
 
 def _mac(key: bytes, topic: str, encoded: bytes) -> str:
@@ -147,7 +147,7 @@ class Signer:
         if self.key is None:
             return data
         encoded = data[: -len(_EMPTY)]
-        return encoded + _TAG_LENGTH + _mac(self.key, topic, encoded).encode() + b"\0"
+        return encoded + _cdr_string(_mac(self.key, topic, encoded))
 
     def unsigned_cdr(self, data: bytes, auth: str) -> bytes | None:
         """The bytes of a message of this run with its run id and tag emptied, cut from ``data``
@@ -156,14 +156,8 @@ class Signer:
         fields, so nothing before them moves: the result is rosbags' encoding of the message with
         both empty, without encoding it."""
         ids = _cdr_string(self.run_id)
-        suffix = ids + bytes(-len(ids) % 4) + _cdr_string(auth)
-        for end in range(len(data), max(len(data) - 4, 0), -1):  # the transport's padding: up to 3 zeros
-            start = end - len(suffix)
-            if start % 4 == 0 and data.endswith(suffix, 0, end):  # a string's length is aligned to 4
-                return data[:start] + _NO_IDS
-            if data[end - 1] != 0:
-                break
-        return None
+        start = _suffix_start(data, ids + bytes(-len(ids) % 4) + _cdr_string(auth))
+        return data[:start] + _NO_IDS if start >= 0 else None
 
     def problem(self, topic: str, msg: Any, data: bytes | None = None) -> str | None:
         """Why ``msg`` is not this run's (None if it is); ``data``: the CDR bytes it was decoded
@@ -173,9 +167,9 @@ class Signer:
         if self.key is None:
             return None
         auth = str(msg.auth)
-        if data is not None and len(auth) == TAG_CHARS:
-            end = _tagged_end(data)
-            if end and verify(_mac(self.key, topic, data[: end - _TAGGED]), auth):
+        if data is not None:
+            start = _suffix_start(data, _cdr_string(auth))
+            if start >= 0 and verify(_mac(self.key, topic, data[:start]), auth):
                 return None  # the bytes are the canonical encoding and its tag (a node's, or rosbags')
         if not verify(tag(self.key, topic, msg), auth):
             return "its authentication tag does not verify under the run key"

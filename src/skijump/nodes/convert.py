@@ -78,9 +78,6 @@ def stamp(t: float) -> Any:
     return time_msg(round(t * NS_PER_S))
 
 
-_v, _p = vector3, point
-
-
 def _a(v) -> np.ndarray:
     return np.array([v.x, v.y, v.z])
 
@@ -97,10 +94,10 @@ def _header(t: float, frame: str) -> Any:
 
 # -- carrier ----------------------------------------------------------------------------------------
 def carrier_to_msg(c: CarrierState, step: int) -> Any:
-    return DeckState(header=_header(c.t, "world"), step=step, position=_p(c.position_I), velocity=_v(c.velocity_I),
-                     acceleration=_v(c.acceleration_I), orientation=_quat(c.R_IS), euler=_v(c.euler),
-                     euler_rate=_v(c.euler_rate), angular_velocity=_v(c.omega_S),
-                     angular_acceleration=_v(c.omega_dot_S), run_id="", auth="")
+    return DeckState(header=_header(c.t, "world"), step=step, position=point(c.position_I), velocity=vector3(c.velocity_I),
+                     acceleration=vector3(c.acceleration_I), orientation=_quat(c.R_IS), euler=vector3(c.euler),
+                     euler_rate=vector3(c.euler_rate), angular_velocity=vector3(c.omega_S),
+                     angular_acceleration=vector3(c.omega_dot_S), run_id="", auth="")
 
 
 def carrier_from_msg(m: Any, t: float) -> CarrierState:
@@ -113,9 +110,9 @@ def carrier_from_msg(m: Any, t: float) -> CarrierState:
 # -- wind -------------------------------------------------------------------------------------------
 def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierState) -> Any:
     rel = carrier.velocity_I - w.total_I  # deck motion through the air
-    parts = {field: _v(w.components_I.get(name, (0.0, 0.0, 0.0))) for name, field in WIND_FIELDS.items()}
-    return Wind(header=_header(w.t, "world"), step=step, point=_p(point_I), total=_v(w.total_I),
-                total_carrier=_v(carrier.R_SI @ w.total_I), **parts, wind_over_deck=float(np.linalg.norm(rel)),
+    parts = {field: vector3(w.components_I.get(name, (0.0, 0.0, 0.0))) for name, field in WIND_FIELDS.items()}
+    return Wind(header=_header(w.t, "world"), step=step, point=point(point_I), total=vector3(w.total_I),
+                total_carrier=vector3(carrier.R_SI @ w.total_I), **parts, wind_over_deck=float(np.linalg.norm(rel)),
                 run_id="", auth="")
 
 
@@ -126,10 +123,10 @@ def wind_from_msg(m: Any, t: float) -> WindSample:
 # -- aircraft and gear --------------------------------------------------------------------------------
 def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> Any:
     return AircraftStateMsg(header=_header(a.t, "carrier"), step=step, phase=PHASES.index(a.phase),
-                            position_carrier=_p(a.position_S), velocity_carrier=_v(a.velocity_S),
-                            euler_carrier=_v(a.euler_S), position_inertial=_p(a.position_I),
-                            velocity_inertial=_v(a.velocity_I), euler_inertial=_v(a.euler_I),
-                            angular_velocity=_v(a.omega_B), airspeed=float(a.airspeed), alpha=float(a.alpha),
+                            position_carrier=point(a.position_S), velocity_carrier=vector3(a.velocity_S),
+                            euler_carrier=vector3(a.euler_S), position_inertial=point(a.position_I),
+                            velocity_inertial=vector3(a.velocity_I), euler_inertial=vector3(a.euler_I),
+                            angular_velocity=vector3(a.omega_B), airspeed=float(a.airspeed), alpha=float(a.alpha),
                             beta=float(a.beta), flight_path=float(a.flight_path), load_factor=float(a.load_factor),
                             height_above_deck=float(a.height_above_deck), height_above_sea=float(a.height_above_sea),
                             ready=bool(a.ready), event_count=event_count, run_id="", auth="")

@@ -76,9 +76,6 @@ def scene_sizes(scenario: Config) -> tuple[float, float, float]:
     return float(carrier["deck_width_m"]), float(aircraft["length_m"]), float(scenario.aircraft.span_m)
 
 
-_time, _vec, _pt = time_msg, vector3, point
-
-
 def _quat(q: Any) -> Any:
     return Quaternion(w=float(q[0]), x=float(q[1]), y=float(q[2]), z=float(q[3]))
 
@@ -86,8 +83,8 @@ def _quat(q: Any) -> Any:
 def transform(t_ns: int, parent: str, child: str, origin: Any, q_wxyz: Any) -> Any:
     """``parent -> child``: the child's origin in the parent (m), the rotation (w, x, y, z) taking
     child components to parent components."""
-    return TransformStamped(header=Header(stamp=_time(t_ns), frame_id=parent), child_frame_id=child,
-                            transform=Transform(translation=_vec(origin), rotation=_quat(q_wxyz)))
+    return TransformStamped(header=Header(stamp=time_msg(t_ns), frame_id=parent), child_frame_id=child,
+                            transform=Transform(translation=vector3(origin), rotation=_quat(q_wxyz)))
 
 
 def static_transforms(t_ns: int) -> Any:
@@ -109,9 +106,9 @@ def poses(t_ns: int, carrier: CarrierState, aircraft: AircraftState) -> Any:
 def odometry(t_ns: int, child: str, position_I: Any, euler: Any, velocity_I: Any, omega: Any) -> Any:
     """Pose of ``child`` in ``world_ned``; twist in ``child`` (linear ``R^T v_I``, angular ``omega``)."""
     R = _R(euler)
-    pose = Pose(position=_pt(position_I), orientation=_quat(matrix_to_quat(R)))
-    twist = Twist(linear=_vec(R.T @ np.asarray(velocity_I, dtype=float)), angular=_vec(omega))
-    return Odometry(header=Header(stamp=_time(t_ns), frame_id=WORLD_NED), child_frame_id=child,
+    pose = Pose(position=point(position_I), orientation=_quat(matrix_to_quat(R)))
+    twist = Twist(linear=vector3(R.T @ np.asarray(velocity_I, dtype=float)), angular=vector3(omega))
+    return Odometry(header=Header(stamp=time_msg(t_ns), frame_id=WORLD_NED), child_frame_id=child,
                     pose=PoseWithCovariance(pose=pose, covariance=np.zeros(36)),
                     twist=TwistWithCovariance(twist=twist, covariance=np.zeros(36)))
 
@@ -129,11 +126,11 @@ def _marker(t_ns: int, frame: str, ns: str, kind: int, points: list[Any], rgba: 
             width: float = 1.0) -> Any:
     m = default_message(Marker.__msgtype__)
     m.ns, m.id, m.type, m.action, m.frame_locked = ns, 0, kind, Marker.ADD, True
-    m.header = Header(stamp=_time(t_ns), frame_id=frame)
+    m.header = Header(stamp=time_msg(t_ns), frame_id=frame)
     m.pose.orientation.w = 1.0
     m.scale = vector3((width, width, width))
     m.color = ColorRGBA(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3])
-    m.points = [p if isinstance(p, Point) else _pt(p) for p in points]
+    m.points = [p if isinstance(p, Point) else point(p) for p in points]
     return m
 
 
@@ -209,6 +206,6 @@ class SceneStream:
         out += [(topics.TF, poses(t_ns, carrier, aircraft)), (topics.CARRIER_ODOM, carrier_odometry(t_ns, carrier)),
                 (topics.AIRCRAFT_ODOM, aircraft_odometry(t_ns, aircraft))]
         if step % self.trace_steps == 0 or final:
-            self.trace.append(_pt(aircraft.position_I))
+            self.trace.append(point(aircraft.position_I))
             out.append((topics.TRACE, trace_marker(t_ns, self.trace)))
         return out
