@@ -15,6 +15,7 @@ from skijump_interfaces.msg import AircraftState, GearLeg, GearState, LaunchComm
 from skijump.errors import ConfigError, LockstepError
 from skijump.nodes.auth import Signer, canonical, read_key, tag, write_key
 from skijump.nodes.convert import command_from_msg, enum_problem
+from skijump.record import codec
 from skijump.record.bag import typestore
 from skijump.record.steptable import STREAMS, message_class
 
@@ -30,6 +31,11 @@ def _state() -> AircraftState:
 
 def _as_rosbags(msg, msgtype: str):
     return typestore().deserialize_cdr(serialize_message(msg), msgtype)
+
+
+def _as_flat(msg, msgtype: str):
+    """An rclpy message as the flat tuple a node signs (run id and tag empty)."""
+    return codec.decode(serialize_message(msg), msgtype)._replace(run_id="", auth="")
 
 
 def test_the_canonical_encoding_is_the_same_for_rclpy_and_rosbags_messages() -> None:
@@ -77,13 +83,14 @@ def test_signed_bytes_are_rosbags_encoding_of_the_signed_message_and_verify_as_b
     rng = random.Random(7)
     signer = Signer(KEY, "run-a")
     for msgtype, msg in _random_messages(rng):
-        plain = _as_rosbags(msg, msgtype)
-        data = signer.signed_cdr("/t", plain)
+        data = signer.signed_cdr("/t", _as_flat(msg, msgtype))
         signed = signer.sign("/t", _as_rosbags(msg, msgtype))
         assert data == bytes(typestore().serialize_cdr(signed, msgtype)), msgtype
         decoded = typestore().deserialize_cdr(data, msgtype)
         assert decoded.auth == signed.auth and signer.problem("/t", decoded, data) is None, msgtype
         assert signer.problem("/t", decoded) is None, msgtype
+        flat = codec.decode(data, msgtype)  # as a node reads it
+        assert signer.problem("/t", flat, data) is None and signer.problem("/t", flat) is None, msgtype
         assert signer.problem("/t", signer.sign("/t", msg)) is None, msgtype  # an rclpy message signed alike
 
 
@@ -95,8 +102,8 @@ def test_a_nodes_bytes_verify_as_they_are_even_padded_by_the_transport(monkeypat
 
     signer = Signer(KEY, "run-a")
     msgtype = "skijump_interfaces/msg/AircraftState"
-    data = signer.signed_cdr("/aircraft/state", _as_rosbags(_state(), msgtype))
-    msg = typestore().deserialize_cdr(data, msgtype)
+    data = signer.signed_cdr("/aircraft/state", _as_flat(_state(), msgtype))
+    msg = codec.decode(data, msgtype)
 
     def encode_nothing(_msg: Any) -> bytes:
         raise AssertionError("the tag was checked by encoding the message")
@@ -114,9 +121,9 @@ def test_bytes_cut_for_the_bag_are_rosbags_encoding_of_the_message_without_run_i
     rng = random.Random(11)
     signer = Signer(key, "0123456789abcdef")  # a run id as the clock makes them (16 hex digits)
     for msgtype, msg in _random_messages(rng, 5):
-        plain = _as_rosbags(msg, msgtype)
-        data = signer.signed_cdr("/t", plain)
+        data = signer.signed_cdr("/t", _as_flat(msg, msgtype))
         auth = typestore().deserialize_cdr(data, msgtype).auth
+        plain = _as_rosbags(msg, msgtype)
         plain.run_id = plain.auth = ""
         expected = bytes(typestore().serialize_cdr(plain, msgtype))
         for pad in range(4):
@@ -132,15 +139,15 @@ def test_a_changed_byte_verifies_only_when_the_message_is_the_same() -> None:
     # is the same message, and verifies
     signer = Signer(KEY, "run-a")
     msgtype = "skijump_interfaces/msg/AircraftState"
-    data = signer.signed_cdr("/aircraft/state", _as_rosbags(_state(), msgtype))
-    original = typestore().deserialize_cdr(data, msgtype)
+    data = signer.signed_cdr("/aircraft/state", _as_flat(_state(), msgtype))
+    original = codec.decode(data, msgtype)
     same = 0
     for i in range(len(data) - 69):
         forged = bytearray(data)
         forged[i] ^= 0x01
         try:
-            msg = typestore().deserialize_cdr(bytes(forged), msgtype)
-        except Exception:  # not a message any more (a length or the header): a reader drops it as such
+            msg = codec.decode(bytes(forged), msgtype)
+        except codec.MalformedMessage:  # not a message any more (a length or the header): a reader drops it as such
             continue
         why = signer.problem("/aircraft/state", msg, bytes(forged))
         if msg == original:
@@ -212,3 +219,29 @@ def test_out_of_range_enumerations_are_named_never_an_index_error() -> None:
     assert enum_problem(LaunchCommand(step=1, action=3, source=1)) is None
     with pytest.raises(LockstepError, match="LaunchCommand.action 200 is out of range"):
         command_from_msg(cmd, 0.0)
+
+
+def test_tags_are_hmac_sha256_of_the_topic_and_the_encoding() -> None:
+    # the keyed hash states are computed once per key and topic: the tags must stay those of the
+    # standard HMAC (docs/security.md), for keys shorter and longer than SHA-256's 64-byte block
+    import hashlib
+    import hmac
+
+    from skijump.nodes.auth import _Mac
+
+    rng = random.Random(5)
+    for key_len in (1, 32, 64, 65, 200):
+        key = rng.randbytes(key_len)
+        mac = _Mac(key)
+        for _ in range(20):
+            topic, encoded = rng.choice(("/a", "/aircraft/state", "/t")), rng.randbytes(rng.randrange(0, 500))
+            assert mac(topic, encoded) == hmac.new(key, topic.encode() + b"\0" + encoded, hashlib.sha256).hexdigest()
+
+
+def test_signing_refuses_a_message_that_has_a_run_id_or_a_tag_already() -> None:
+    # signed_cdr puts the run id in place of an empty one: a message with ids is a caller's mistake
+    signer = Signer(KEY, "run-a")
+    flat = _as_flat(_state(), "skijump_interfaces/msg/AircraftState")
+    for ids in ({"run_id": "run-a"}, {"auth": "0" * 64}):
+        with pytest.raises(ValueError, match="has a run id or a tag already"):
+            signer.signed_cdr("/aircraft/state", flat._replace(**ids))

@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from skijump.errors import ConfigError
-from skijump.record.messages import to_cdr
+from skijump.record.messages import msgtype_of, to_cdr
 
 KEY_ENV = "SKIJUMP_KEY_FILE"
 KEY_BYTES = 32
@@ -99,8 +99,10 @@ def _suffix_start(data: bytes, suffix: bytes) -> int:
 
 
 def canonical(msg: Any) -> bytes:
-    """The canonical encoding of a message (rosbags' or rclpy's): its CDR bytes as rosbags encodes
-    them, up to the ``auth`` field (its last)."""
+    """The canonical encoding of a message (a flat tuple, rosbags' or rclpy's): its CDR bytes as
+    rosbags encodes them, up to the ``auth`` field (its last)."""
+    if isinstance(msg, tuple):  # a flat tuple (a named tuple: skijump.record.codec)
+        return to_cdr(msg._replace(auth=""))[: -len(_EMPTY)]  # type: ignore[attr-defined]
     auth = msg.auth
     msg.auth = ""
     try:
@@ -109,12 +111,31 @@ def canonical(msg: Any) -> bytes:
         msg.auth = auth
 
 
-def _mac(key: bytes, topic: str, encoded: bytes) -> str:
-    return hmac.new(key, topic.encode() + b"\0" + encoded, hashlib.sha256).hexdigest()
+class _Mac:
+    """HMAC-SHA256 (RFC 2104) under one key, of a topic and a message's canonical encoding: the
+    tags of ``hmac.new(key, topic + NUL + encoded, sha256)``, with the hash states of the padded
+    key, and of it followed by each topic, computed once (keying the HMAC was most of its cost)."""
+
+    def __init__(self, key: bytes) -> None:
+        block = (hashlib.sha256(key).digest() if len(key) > 64 else key).ljust(64, b"\0")
+        self._inner = hashlib.sha256(bytes(b ^ 0x36 for b in block))
+        self._outer = hashlib.sha256(bytes(b ^ 0x5C for b in block))
+        self._topics: dict[str, Any] = {}
+
+    def __call__(self, topic: str, encoded: bytes) -> str:
+        start = self._topics.get(topic)
+        if start is None:
+            start = self._topics[topic] = self._inner.copy()
+            start.update(topic.encode() + b"\0")
+        inner = start.copy()
+        inner.update(encoded)
+        outer = self._outer.copy()
+        outer.update(inner.digest())
+        return outer.hexdigest()
 
 
 def tag(key: bytes, topic: str, msg: Any) -> str:
-    return _mac(key, topic, canonical(msg))
+    return _Mac(key)(topic, canonical(msg))
 
 
 def proof(key: bytes, *parts: str) -> str:
@@ -132,22 +153,25 @@ class Signer:
     def __init__(self, key: bytes | None, run_id: str = "") -> None:
         self.key = key
         self.run_id = run_id
+        self._mac = _Mac(key) if key is not None else None
 
     def sign(self, topic: str, msg: Any) -> Any:
         """``msg`` with this run's id and its tag (the message is changed)."""
         msg.run_id = self.run_id
-        msg.auth = tag(self.key, topic, msg) if self.key is not None else ""
+        msg.auth = self._mac(topic, canonical(msg)) if self._mac is not None else ""
         return msg
 
     def signed_cdr(self, topic: str, msg: Any) -> bytes:
-        """The CDR bytes of ``msg`` with this run's id and its tag, encoded once (``msg`` keeps
-        an empty ``auth``): the canonical encoding, then the tag as the last string."""
-        msg.run_id, msg.auth = self.run_id, ""
+        """The CDR bytes of ``msg`` (a flat tuple whose run id and tag are empty) with this run's
+        id and its tag, encoded once: the canonical encoding, then the tag as the last string. The
+        two are the last fields, so the run id goes in place of the empty one without encoding
+        the message again."""
         data = to_cdr(msg)
-        if self.key is None:
-            return data
-        encoded = data[: -len(_EMPTY)]
-        return encoded + _cdr_string(_mac(self.key, topic, encoded))
+        if not data.endswith(_NO_IDS):
+            raise ValueError(f"a {msgtype_of(msg)} to sign has a run id or a tag already")
+        ids = _cdr_string(self.run_id)
+        encoded = data[: -len(_NO_IDS)] + ids + bytes(-len(ids) % 4)
+        return encoded + (_cdr_string(self._mac(topic, encoded)) if self._mac is not None else _EMPTY)
 
     def unsigned_cdr(self, data: bytes, auth: str) -> bytes | None:
         """The bytes of a message of this run with its run id and tag emptied, cut from ``data``
@@ -164,14 +188,14 @@ class Signer:
         from, whose tag is checked as they are when they end in one."""
         if msg.run_id != self.run_id:
             return f"it belongs to another run (id {msg.run_id[:32]!r}, this run {self.run_id!r})"
-        if self.key is None:
+        if self._mac is None:
             return None
         auth = str(msg.auth)
         if data is not None:
             start = _suffix_start(data, _cdr_string(auth))
-            if start >= 0 and verify(_mac(self.key, topic, data[:start]), auth):
+            if start >= 0 and verify(self._mac(topic, data[:start]), auth):
                 return None  # the bytes are the canonical encoding and its tag (a node's, or rosbags')
-        if not verify(tag(self.key, topic, msg), auth):
+        if not verify(self._mac(topic, canonical(msg)), auth):
             return "its authentication tag does not verify under the run key"
         return None
 

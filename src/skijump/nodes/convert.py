@@ -1,10 +1,10 @@
-"""Conversions between the model records (``skijump.models.states``) and the ROS messages.
+"""Conversions between the model records (``skijump.models.states``) and the messages of a run.
 
 Lossless both ways for every field a model reads (float64 to float64), so that a node fed the
 messages computes bit for bit what the in-process runner computes from the records. Rotation
 matrices are rebuilt from the Euler angles with the same function the models use. The messages
-built are rosbags' dataclasses (:mod:`skijump.record.messages`); the readers take rosbags' and
-rclpy's messages alike.
+are flat tuples (:mod:`skijump.record.codec`), built and read by position: the nodes encode and
+decode them without message objects, and the analysis reads a bag's messages the same way.
 """
 
 from __future__ import annotations
@@ -29,19 +29,21 @@ from skijump.models.states import (
     PilotInput,
     WindSample,
 )
-from skijump.record.messages import message_type, msgtype_of, point, time_msg, vector3
+from skijump.record.codec import field_index, flat_type
+from skijump.record.messages import msgtype_of
 from skijump.record.steptable import Stream
 from skijump.units import NS_PER_S
 
-Header, Quaternion = message_type("std_msgs/msg/Header"), message_type("geometry_msgs/msg/Quaternion")
 _IF = "skijump_interfaces/msg/"
 DeckState, Wind, AircraftStateMsg, GearLegMsg, GearStateMsg, EventMsg, PilotInputMsg, LaunchCommandMsg, LsoStatusMsg = (
-    message_type(_IF + n) for n in ("DeckState", "Wind", "AircraftState", "GearLeg", "GearState", "Event", "PilotInput",
-                                    "LaunchCommand", "LsoStatus"))
+    flat_type(_IF + n) for n in ("DeckState", "Wind", "AircraftState", "GearLeg", "GearState", "Event", "PilotInput",
+                                 "LaunchCommand", "LsoStatus"))
 
 SOURCES = ("automatic", "human")
+# a WindSample's components, in the Wind message's order of their fields
 WIND_FIELDS = {"natural": "natural", "free_air": "free_air", "steady": "steady", "periodic": "periodic",
                "random": "random_wake", "bow_gust": "bow_gust"}
+assert GearLegMsg._fields == GearLeg._fields  # a leg's record and its message: the same fields in order
 
 
 # message type -> (field, names) of its enumerations (the .msg constants are the names' indices)
@@ -53,7 +55,7 @@ ENUMS = {
 
 
 def _type_name(msg) -> str:
-    """``LaunchCommand`` for an rclpy message or a rosbags one (``skijump_interfaces/msg/LaunchCommand``)."""
+    """``LaunchCommand`` for a flat tuple, an rclpy message or a rosbags one."""
     return msgtype_of(msg).rsplit("/", 1)[-1]
 
 
@@ -73,99 +75,103 @@ def _name(names: tuple[str, ...], value: int, what: str) -> str:
     return names[value]
 
 
-def stamp(t: float) -> Any:
-    """builtin_interfaces/Time of sim time ``t`` (s), to the nearest nanosecond."""
-    return time_msg(round(t * NS_PER_S))
+def stamp(t: float) -> tuple[int, int]:
+    """(sec, nanosec) of sim time ``t`` (s), to the nearest nanosecond: a header's stamp."""
+    return divmod(round(t * NS_PER_S), NS_PER_S)
 
 
-def _a(v) -> np.ndarray:
-    return np.array([v.x, v.y, v.z])
+def _span(cls: Any, first: str, last: str) -> slice:
+    """The positions of a message's fields ``first`` to ``last``, both included."""
+    msgtype = cls.__msgtype__
+    return slice(field_index(msgtype, first), field_index(msgtype, last) + 1)
 
 
-def _quat(R: np.ndarray) -> Any:
-    """Unit quaternion of a rotation matrix (for display tools; models use the Euler angles)."""
+def _quat(R: np.ndarray) -> list[float]:
+    """(x, y, z, w) of a rotation matrix's unit quaternion (for display tools; models use the Euler angles)."""
     w, x, y, z = matrix_to_quat(R)
-    return Quaternion(x=float(x), y=float(y), z=float(z), w=float(w))
-
-
-def _header(t: float, frame: str) -> Any:
-    return Header(stamp=stamp(t), frame_id=frame)
+    return [float(x), float(y), float(z), float(w)]
 
 
 # -- carrier ----------------------------------------------------------------------------------------
+_DECK = _span(DeckState, "position_x", "angular_acceleration_z")  # the 22 floats of the motion
+
+
 def carrier_to_msg(c: CarrierState, step: int) -> Any:
-    return DeckState(header=_header(c.t, "world"), step=step, position=point(c.position_I), velocity=vector3(c.velocity_I),
-                     acceleration=vector3(c.acceleration_I), orientation=_quat(c.R_IS), euler=vector3(c.euler),
-                     euler_rate=vector3(c.euler_rate), angular_velocity=vector3(c.omega_S),
-                     angular_acceleration=vector3(c.omega_dot_S), run_id="", auth="")
+    return DeckState._make((*stamp(c.t), "world", step, *c.position_I.tolist(), *c.velocity_I.tolist(),
+                            *c.acceleration_I.tolist(), *_quat(c.R_IS), *c.euler.tolist(), *c.euler_rate.tolist(),
+                            *c.omega_S.tolist(), *c.omega_dot_S.tolist(), "", ""))
 
 
 def carrier_from_msg(m: Any, t: float) -> CarrierState:
-    e = _a(m.euler)
-    return CarrierState(t=t, position_I=_a(m.position), velocity_I=_a(m.velocity), acceleration_I=_a(m.acceleration),
-                        euler=e, euler_rate=_a(m.euler_rate), omega_S=_a(m.angular_velocity),
-                        omega_dot_S=_a(m.angular_acceleration), R_IS=euler_to_matrix(e[0], e[1], e[2]))
+    v = np.array(m[_DECK])  # position, velocity, acceleration, orientation (x y z w), euler, rate, omega, omega dot
+    e = v[13:16]
+    return CarrierState(t=t, position_I=v[0:3], velocity_I=v[3:6], acceleration_I=v[6:9], euler=e,
+                        euler_rate=v[16:19], omega_S=v[19:22], omega_dot_S=v[22:25],
+                        R_IS=euler_to_matrix(e[0], e[1], e[2]))
 
 
 # -- wind -------------------------------------------------------------------------------------------
+_WIND_TOTAL = _span(Wind, "total_x", "total_z")
+_WIND_PARTS = _span(Wind, "natural_x", "bow_gust_z")
+assert [f[:-2] for f in Wind._fields[_WIND_PARTS]][::3] == list(WIND_FIELDS.values())
+_NO_WIND = (0.0, 0.0, 0.0)
+
+
 def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierState) -> Any:
     rel = carrier.velocity_I - w.total_I  # deck motion through the air
-    parts = {field: vector3(w.components_I.get(name, (0.0, 0.0, 0.0))) for name, field in WIND_FIELDS.items()}
-    return Wind(header=_header(w.t, "world"), step=step, point=point(point_I), total=vector3(w.total_I),
-                total_carrier=vector3(carrier.R_SI @ w.total_I), **parts, wind_over_deck=float(np.linalg.norm(rel)),
-                run_id="", auth="")
+    parts = [x for name in WIND_FIELDS for x in (w.components_I[name].tolist() if name in w.components_I else _NO_WIND)]
+    return Wind._make((*stamp(w.t), "world", step, *point_I.tolist(), *w.total_I.tolist(),
+                       *(carrier.R_SI @ w.total_I).tolist(), *parts, float(np.linalg.norm(rel)), "", ""))
 
 
 def wind_from_msg(m: Any, t: float) -> WindSample:
-    return WindSample(t=t, total_I=_a(m.total), components_I={n: _a(getattr(m, f)) for n, f in WIND_FIELDS.items()})
+    parts = np.array(m[_WIND_PARTS])
+    return WindSample(t=t, total_I=np.array(m[_WIND_TOTAL]),
+                      components_I={n: parts[3 * i:3 * i + 3] for i, n in enumerate(WIND_FIELDS)})
 
 
 # -- aircraft and gear --------------------------------------------------------------------------------
+_AIRCRAFT = _span(AircraftStateMsg, "position_carrier_x", "angular_velocity_z")  # the 7 vectors
+_AIRCRAFT_PHASE = field_index(AircraftStateMsg.__msgtype__, "phase")
+
+
 def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> Any:
-    return AircraftStateMsg(header=_header(a.t, "carrier"), step=step, phase=PHASES.index(a.phase),
-                            position_carrier=point(a.position_S), velocity_carrier=vector3(a.velocity_S),
-                            euler_carrier=vector3(a.euler_S), position_inertial=point(a.position_I),
-                            velocity_inertial=vector3(a.velocity_I), euler_inertial=vector3(a.euler_I),
-                            angular_velocity=vector3(a.omega_B), airspeed=float(a.airspeed), alpha=float(a.alpha),
-                            beta=float(a.beta), flight_path=float(a.flight_path), load_factor=float(a.load_factor),
-                            height_above_deck=float(a.height_above_deck), height_above_sea=float(a.height_above_sea),
-                            ready=bool(a.ready), event_count=event_count, run_id="", auth="")
+    return AircraftStateMsg._make((
+        *stamp(a.t), "carrier", step, PHASES.index(a.phase), *a.position_S.tolist(), *a.velocity_S.tolist(),
+        *a.euler_S.tolist(), *a.position_I.tolist(), *a.velocity_I.tolist(), *a.euler_I.tolist(), *a.omega_B.tolist(),
+        float(a.airspeed), float(a.alpha), float(a.beta), float(a.flight_path), float(a.load_factor),
+        float(a.height_above_deck), float(a.height_above_sea), bool(a.ready), event_count, "", ""))
 
 
 def aircraft_from_msg(m: Any, t: float) -> AircraftState:
-    return AircraftState(t=t, phase=_name(PHASES, m.phase, "AircraftState.phase"), position_S=_a(m.position_carrier),
-                         velocity_S=_a(m.velocity_carrier), euler_S=_a(m.euler_carrier), position_I=_a(m.position_inertial),
-                         velocity_I=_a(m.velocity_inertial), euler_I=_a(m.euler_inertial), omega_B=_a(m.angular_velocity),
-                         airspeed=m.airspeed, alpha=m.alpha, beta=m.beta, flight_path=m.flight_path,
-                         load_factor=m.load_factor, height_above_deck=m.height_above_deck,
-                         height_above_sea=m.height_above_sea, ready=m.ready)
+    v = np.array(m[_AIRCRAFT])
+    return AircraftState(t=t, phase=_name(PHASES, m[_AIRCRAFT_PHASE], "AircraftState.phase"), position_S=v[0:3],
+                         velocity_S=v[3:6], euler_S=v[6:9], position_I=v[9:12], velocity_I=v[12:15],
+                         euler_I=v[15:18], omega_B=v[18:21], airspeed=m.airspeed, alpha=m.alpha, beta=m.beta,
+                         flight_path=m.flight_path, load_factor=m.load_factor,
+                         height_above_deck=m.height_above_deck, height_above_sea=m.height_above_sea, ready=m.ready)
 
 
 def gear_to_msg(g: GearState, step: int) -> Any:
-    legs = [GearLegMsg(name=L.name, stroke=float(L.stroke), stroke_rate=float(L.stroke_rate),
-                       tyre_deflection=float(L.tyre_deflection), normal_force=float(L.normal_force),
-                       friction_force=float(L.friction_force), strut_force=float(L.strut_force), contact=bool(L.contact))
-            for L in g.legs]
-    return GearStateMsg(header=_header(g.t, "body"), step=step, legs=legs, run_id="", auth="")
+    legs = tuple(GearLegMsg(L.name, float(L.stroke), float(L.stroke_rate), float(L.tyre_deflection),
+                            float(L.normal_force), float(L.friction_force), float(L.strut_force), bool(L.contact))
+                 for L in g.legs)
+    return GearStateMsg._make((*stamp(g.t), "body", step, legs, "", ""))
 
 
 def gear_from_msg(m: Any, t: float) -> GearState:
-    legs = tuple(GearLeg(L.name, L.stroke, L.stroke_rate, L.tyre_deflection, L.normal_force, L.friction_force,
-                         L.strut_force, L.contact) for L in m.legs)
-    return GearState(t=t, legs=legs)
+    return GearState(t=t, legs=tuple(GearLeg._make(L) for L in m.legs))
 
 
 def event_to_msg(e: Event, step: int) -> Any:
-    return EventMsg(header=_header(e.t, "carrier"), step=step, kind=e.kind, value=float(e.value), detail=e.detail,
-                    run_id="", auth="")
+    return EventMsg._make((*stamp(e.t), "carrier", step, e.kind, float(e.value), e.detail, "", ""))
 
 
 # -- pilot, LSO -------------------------------------------------------------------------------------
 def pilot_to_msg(p: PilotInput, step: int, received_ns: int = 0) -> Any:
     """``received_ns``: the wall time a human input reached the pilot node (0: automatic)."""
-    return PilotInputMsg(header=_header(p.t, "body"), step=step, stick_pitch=float(p.stick_pitch),
-                         stick_roll=float(p.stick_roll), throttle=float(p.throttle), source=SOURCES.index(p.source),
-                         received=time_msg(received_ns), run_id="", auth="")
+    return PilotInputMsg._make((*stamp(p.t), "body", step, float(p.stick_pitch), float(p.stick_roll), float(p.throttle),
+                                SOURCES.index(p.source), *divmod(received_ns, NS_PER_S), "", ""))
 
 
 def pilot_from_msg(m: Any, t: float) -> PilotInput:
@@ -175,9 +181,8 @@ def pilot_from_msg(m: Any, t: float) -> PilotInput:
 
 def command_to_msg(c: LaunchCommand, step: int, received_ns: int = 0) -> Any:
     """``received_ns``: the wall time a human command reached the LSO node (0: automatic)."""
-    return LaunchCommandMsg(header=_header(c.t, "carrier"), step=step, action=LAUNCH_ACTIONS.index(c.action),
-                            source=SOURCES.index(c.source), reason=c.reason, received=time_msg(received_ns),
-                            run_id="", auth="")
+    return LaunchCommandMsg._make((*stamp(c.t), "carrier", step, LAUNCH_ACTIONS.index(c.action),
+                                   SOURCES.index(c.source), c.reason, *divmod(received_ns, NS_PER_S), "", ""))
 
 
 def command_from_msg(m: Any, t: float) -> LaunchCommand:
@@ -189,15 +194,16 @@ LSO_FIELDS = ("predicted_exit_time", "predicted_deck_pitch", "predicted_deck_pit
               "deck_pitch", "deck_roll", "wind_over_deck", "realized_exit_time", "realized_deck_pitch",
               "realized_deck_pitch_rate", "realized_heave_rate", "deck_pitch_mean", "deck_pitch_significant",
               "window_opens_in_s", "window_open_for_s")
+_LSO = _span(LsoStatusMsg, LSO_FIELDS[0], LSO_FIELDS[-1])
+assert LsoStatusMsg._fields[_LSO] == LSO_FIELDS == LsoStatus._fields[3:]  # the message's order, the record's
 
 
 def lso_status_to_msg(s: LsoStatus, step: int) -> Any:
-    return LsoStatusMsg(header=_header(s.t, "carrier"), step=step, go=bool(s.go), reason=s.reason,
-                        **{f: float(getattr(s, f)) for f in LSO_FIELDS}, run_id="", auth="")
+    return LsoStatusMsg._make((*stamp(s.t), "carrier", step, bool(s.go), s.reason, *(float(x) for x in s[3:]), "", ""))
 
 
 def lso_status_from_msg(m: Any, t: float) -> LsoStatus:
-    return LsoStatus(t=t, go=bool(m.go), reason=m.reason, **{f: float(getattr(m, f)) for f in LSO_FIELDS})
+    return LsoStatus(t, bool(m.go), m.reason, *m[_LSO])
 
 
 # -- by stream (skijump.record.steptable) ---------------------------------------------------------------

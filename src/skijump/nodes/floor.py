@@ -23,8 +23,10 @@ from skijump.nodes.participant import LockstepNode
 from skijump.nodes.recorder import DERIVED_QOS, publish_derived
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.params import Config
+from skijump.record.codec import default
 from skijump.record.messages import default_message, time_msg, to_cdr
 from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAM_OF_TOPIC, STREAMS, in_bundles, message_class
+from skijump.units import NS_PER_S
 
 
 @dataclass(frozen=True)
@@ -76,15 +78,14 @@ class FloorNode(LockstepNode):
     def _publish(self, step: int) -> None:
         stamp = time_msg(step * self._dt_ns)
         for pub, msgtype, topic in self.outputs:
-            msg = default_message(msgtype)
-            if hasattr(msg, "step"):
-                msg.step = step
+            if topic in STREAM_OF_TOPIC:  # a flat tuple, signed and encoded as a node's output stream
+                sec, nanosec = divmod(step * self._dt_ns, NS_PER_S)
+                pub.publish(default(msgtype)._replace(step=step, header_stamp_sec=sec, header_stamp_nanosec=nanosec))
+                continue
+            msg = default_message(msgtype)  # a standard message the recorder derives: rosbags' class
             if hasattr(msg, "header"):
                 msg.header.stamp = stamp
-            if topic in STREAM_OF_TOPIC:
-                pub.publish(msg)  # signed and encoded, as a node's output stream
-            else:
-                publish_derived(pub, topic, to_cdr(msg))
+            publish_derived(pub, topic, to_cdr(msg))
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         if not final or self.floor.at_final:

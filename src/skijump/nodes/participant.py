@@ -41,18 +41,19 @@ from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s
 from skijump.params import Config
 from skijump.record.bundle import MalformedBundle, pack, unpack
-from skijump.record.messages import default_message, from_cdr, to_cdr
+from skijump.record.codec import MalformedMessage, decode, default, encode, flat_type
 from skijump.record.steptable import BUNDLE_TYPE, STREAM, STREAM_OF_TOPIC, Stage, bundle_of, in_bundles, message_class, stage
 from skijump.sim.lockstep import Foreign, StepGate, ack_due, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
 from skijump.units import NS_PER_S
 
 REGISTER_RETRY_S = 1.0  # wall time before a registration request is sent again
+_BUNDLE = flat_type(BUNDLE_TYPE)
 
 
 class RecordedPublisher(SignedPublisher):
-    """The publisher of one of a stage's output streams: it signs each message (a rosbags one:
-    :mod:`skijump.record.messages`), publishes its CDR bytes and keeps them for the node's next bundle."""
+    """The publisher of one of a stage's output streams: it signs each message (a flat tuple:
+    :mod:`skijump.record.codec`), publishes its CDR bytes and keeps them for the node's next bundle."""
 
     def __init__(self, publisher: Any, topic: str, signer: Signer, pending: list[tuple[str, bytes]]) -> None:
         super().__init__(publisher, topic, signer)
@@ -191,21 +192,27 @@ class LockstepNode(Completion, Node):
         (self.subscribe_bundled if bundled else self.subscribe_raw)(topic, msgtype, on_msg)
 
     def subscribe_raw(self, topic: str, msgtype: str, handle: Callable[[Any, bytes], object]) -> None:
-        """Subscribe to ``topic``, taking the serialized message, decoding it with rosbags (about
-        half the time of rclpy's message objects) and handing the message and its bytes (whose tag
-        is checked as they are) to ``handle``, once registered."""
+        """Subscribe to ``topic``, taking the serialized message, decoding it as a flat tuple
+        (:mod:`skijump.record.codec`: no message objects) and handing it and its bytes (whose tag
+        is checked as they are) to ``handle``, once registered; bytes that are not a ``msgtype``
+        are dropped as foreign."""
         cls = message_class(msgtype)
 
         def on_raw(data: bytes) -> None:
             if self.until_registered(lambda: on_raw(data)):
-                handle(from_cdr(data, msgtype), data)
+                try:
+                    msg = decode(data, msgtype)
+                except MalformedMessage as exc:
+                    self.drop_foreign(topic, str(exc))
+                    return
+                handle(msg, data)
 
         self.create_subscription(cls, topic, on_raw, topics.DATA_QOS, raw=True)
         self._data_inputs.append((topic, msgtype))
 
     def subscribe_bundled(self, topic: str, msgtype: str, handle: Callable[[Any, bytes], object]) -> None:
-        """Take the messages of a stream on ``topic`` from its producer's bundles, each decoded with
-        rosbags and handed to ``handle`` with its bytes in publication order, once registered."""
+        """Take the messages of a stream on ``topic`` from its producer's bundles, each decoded as a
+        flat tuple and handed to ``handle`` with its bytes in publication order, once registered."""
         where = bundle_of(topic)
         if where not in self._bundled:
             self._bundled[where] = {}
@@ -216,7 +223,7 @@ class LockstepNode(Completion, Node):
     def _unbundler(self, where: str, handlers: dict[str, tuple[str, Callable[[Any, bytes], object]]]) -> Callable[[Any, bytes], None]:
         def on_bundle(bundle: Any, _data: bytes) -> None:
             try:
-                parts = unpack(bundle.topics, bundle.sizes.tolist(), bundle.data.tobytes())
+                parts = unpack(bundle.topics, bundle.sizes, bundle.data)
             except MalformedBundle as exc:
                 self.drop_foreign(where, f"a malformed bundle: {exc}")
                 return
@@ -226,9 +233,9 @@ class LockstepNode(Completion, Node):
                     continue
                 msgtype, handle = handlers[topic]
                 try:
-                    msg = from_cdr(part, msgtype)
-                except Exception as exc:  # rosbags raises several kinds on bytes that are not the type
-                    self.drop_foreign(where, f"a message for {topic} that is not a {msgtype} ({exc})")
+                    msg = decode(part, msgtype)
+                except MalformedMessage as exc:
+                    self.drop_foreign(where, f"a message for {topic}: {exc}")
                     continue
                 handle(msg, part)
 
@@ -237,7 +244,7 @@ class LockstepNode(Completion, Node):
     def send_bundle(self) -> None:
         """Send what this node published since its last bundle (if anything)."""
         if self._pending:
-            self._bundle_pub.publish(Bundle(**pack(self._pending)))
+            self._bundle_pub.publish(encode(_BUNDLE(**pack(self._pending))))
             self._pending.clear()
 
     def accept_input(self, name: str, topic: str, msg: Any, data: bytes | None = None, verified: bool = False) -> bool:
@@ -326,16 +333,15 @@ class LockstepNode(Completion, Node):
 
     def warm_up(self) -> None:
         """Decode and convert a default message of every data input, and encode one of every
-        output, once before the run: rosbags generates a type's decoder and encoder on first use
-        and numba loads a converter's compiled code on its first call (0.2 s in the recorder),
-        which would otherwise delay the run's first step."""
+        output, once before the run: numba loads a converter's compiled code on its first call
+        (0.2 s in the recorder), which would otherwise delay the run's first step."""
         for topic, msgtype in self._data_inputs:
-            msg = from_cdr(to_cdr(default_message(msgtype)), msgtype)
+            msg = decode(encode(default(msgtype)), msgtype)
             name = STREAM_OF_TOPIC.get(topic)
             if name in FROM_MSG:
                 FROM_MSG[name](msg, 0.0)
         for msgtype in self._output_types:
-            to_cdr(default_message(msgtype))
+            encode(default(msgtype))
 
     def fail(self, message: str) -> None:
         """End this node's part in a failed run: exit code 1, and ``message`` is the reason every

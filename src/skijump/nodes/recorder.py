@@ -38,8 +38,9 @@ from skijump.nodes.runtime import node_spec, run_node
 from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
+from skijump.record.codec import flat_type
 from skijump.record.live import LIVE_ENV, LiveView
-from skijump.record.messages import message_type, time_msg
+from skijump.record.messages import stamp_ns, to_cdr
 from skijump.record.steptable import AT_FINAL, CLOCK_TYPE, DERIVED, PRODUCER, STREAMS, TICK_TYPE, message_class
 from skijump.sim.scenario import scenario_text
 from skijump.units import NS_PER_S
@@ -75,19 +76,14 @@ def publish_derived(pub: Any, topic: str, cdr: bytes) -> None:
         pub.publish(cdr)
 
 
-Clock, Tick = message_type(CLOCK_TYPE), message_type(TICK_TYPE)
+Clock, Tick = flat_type(CLOCK_TYPE), flat_type(TICK_TYPE)
 
 
 def clock_messages(step: int, time_ns: int, dt_s: float, final: bool) -> list[tuple[str, Any]]:
     """The first records of step ``step`` in every bag: /clock (the step's time) and its tick as one
-    step (the clock's grants cover several steps and carry the run id and tag)."""
-    stamp = time_msg(time_ns)
-    return [(topics.CLOCK, Clock(clock=stamp)),
-            (topics.TICK, Tick(step=step, time=stamp, dt=dt_s, final=final, run_id="", auth=""))]
-
-
-def stamp_ns(msg: Any) -> int:
-    return int(msg.header.stamp.sec) * NS_PER_S + int(msg.header.stamp.nanosec)
+    step (the clock's grants cover several steps and carry the run id and tag), as flat tuples."""
+    sec, nanosec = divmod(time_ns, NS_PER_S)
+    return [(topics.CLOCK, Clock(sec, nanosec)), (topics.TICK, Tick(step, sec, nanosec, dt_s, final, "", ""))]
 
 
 class RecorderNode(LockstepNode):
@@ -121,8 +117,7 @@ class RecorderNode(LockstepNode):
             if why is not None:
                 self.drop_foreign(topic, why)
                 return
-            cdr = self.signer.unsigned_cdr(data, msg.auth)
-            msg.run_id = msg.auth = ""  # verified: recorded without them (bags do not depend on the run)
+            cdr = self.signer.unsigned_cdr(data, msg.auth)  # bags do not depend on the run: no run id, no tag
             if held is None:
                 if self.accept_input(name, topic, msg, verified=True):
                     self._keep_cdr(msg, cdr)
@@ -160,9 +155,11 @@ class RecorderNode(LockstepNode):
             self.fail(f"cannot write the bag {self.bag.path}: {exc.strerror or exc} (at step {step})")
 
     def _write(self, topic: str, time_ns: int, msg: Any) -> bytes:
-        """Record a message (and serve it live); returns its CDR bytes."""
+        """Record a message (and serve it live; a stream's without run id and tag); returns its CDR bytes."""
         cdr = self._cdr.pop(id(msg), None)
-        cdr = self.bag.write_message(topic, time_ns, msg) if cdr is None else self.bag.write_cdr(topic, time_ns, cdr)
+        if cdr is None:  # encoded here: the recorder's own messages, or a stream's in another encoder's bytes
+            cdr = to_cdr(msg._replace(run_id="", auth="") if getattr(msg, "run_id", "") else msg)
+        self.bag.write_cdr(topic, time_ns, cdr)
         if self.live is not None:
             self.live.log(topic, time_ns, cdr)
         return cdr

@@ -117,10 +117,12 @@ class BagWriter:
         return cdr
 
     def write_message(self, topic: str, time_ns: int, msg: Any) -> bytes:
-        """Write a message of the type store (:mod:`skijump.record.messages`; rosbags' encoder reads
-        an rclpy one too, slower): its bytes equal those of :meth:`write`, padding zeroed.
+        """Write a flat tuple or a message of the type store (:func:`skijump.record.messages.to_cdr`;
+        rosbags' encoder reads an rclpy one too, slower): its bytes equal those of :meth:`write`, padding zeroed.
         Returns the CDR bytes written (for a live view, or to publish)."""
-        return self.write_cdr(topic, time_ns, bytes(typestore().serialize_cdr(msg, self._conns[topic].msgtype)))
+        from skijump.record.messages import to_cdr  # (messages imports this module)
+
+        return self.write_cdr(topic, time_ns, to_cdr(msg))
 
     def flush(self) -> None:
         """End the pending MCAP chunk and hand the file's buffer to the OS, so that everything
@@ -316,7 +318,19 @@ class Bag:
         try:
             return typestore().deserialize_cdr(msg.data, msg.msgtype)
         except Exception as exc:
-            raise BagError(f"bag {self.path}: message on {msg.topic} at {msg.time_ns} ns does not decode: {short(str(exc), 120)}") from None
+            raise self._undecodable(msg, exc) from None
+
+    def decode_flat(self, msg: BagMessage) -> Any:
+        """The message as a flat tuple (:mod:`skijump.record.codec`: what the nodes exchange)."""
+        from skijump.record.codec import decode  # (codec imports this module)
+
+        try:
+            return decode(msg.data, msg.msgtype)
+        except Exception as exc:  # MalformedMessage, or KeyError for a type the store does not hold
+            raise self._undecodable(msg, exc) from None
+
+    def _undecodable(self, msg: BagMessage, exc: Exception) -> BagError:
+        return BagError(f"bag {self.path}: message on {msg.topic} at {msg.time_ns} ns does not decode: {short(str(exc), 120)}")
 
 
 def _type_problem(topic: str, msgtype: str, msgdef: str) -> str | None:

@@ -1,16 +1,19 @@
-"""A run's messages as plain data: rosbags' dataclasses of the ROS 2 message types.
+"""A run's messages as plain data, and their CDR bytes.
 
-Every message the nodes exchange on the data topics, and every one a bag records, is built as an
-instance of the type store's class (:func:`skijump.record.bag.typestore`: Jazzy's types and this
-project's ``msgs/``) and turned into CDR bytes with rosbags' encoder (:func:`to_cdr`), which zeroes
-the alignment padding: equal messages give equal bytes, whichever process encodes them. A node
-publishes those bytes as they are (rclpy takes serialized messages), its readers decode them with
-rosbags, and the recorder and the in-process runner write the same bytes to their bags. Building
-these classes costs a tenth of rclpy's message objects (whose fields are checked properties), and
-encoding them a third of rclpy's serializer (``docs/performance.md``). Plain data, no rclpy.
+The streams the nodes exchange (the step table's) are flat tuples (:mod:`skijump.record.codec`),
+encoded and decoded without message objects. The other messages a bag records (/clock, the ticks
+and the standard messages the recorder derives) are instances of rosbags' classes of the type store
+(:func:`skijump.record.bag.typestore`: Jazzy's types and this project's ``msgs/``), as are the
+messages the analysis, the figures and the tests read from a bag (:meth:`skijump.record.bag.Bag.decode`).
+:func:`to_cdr` encodes either kind as rosbags' encoder does (little endian, alignment padding
+zeroed): equal messages give equal bytes, whichever process encodes them. A node publishes those
+bytes as they are (rclpy takes serialized messages), and the recorder and the in-process runner
+write the same bytes to their bags. Building these costs a tenth of rclpy's message objects (whose
+fields are checked properties), and encoding them a third of rclpy's serializer
+(``docs/performance.md``). Plain data, no rclpy.
 
-Numeric arrays and sequences are numpy arrays, as rosbags decodes them; strings are ``str``.
-Importing this module builds the type store (~0.3 s, once per process).
+Numeric arrays and sequences of rosbags' classes are numpy arrays, as rosbags decodes them; strings
+are ``str``. Importing this module builds the type store (~0.3 s, once per process).
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from skijump.record.bag import typestore
+from skijump.record.codec import encode
 from skijump.units import NS_PER_S
 
 # rosbags' node types of a field definition (rosbags.interfaces.Nodetype), by value
@@ -65,9 +69,16 @@ def msgtype_of(msg: Any) -> str:
 
 
 def to_cdr(msg: Any) -> bytes:
-    """The CDR bytes (little endian, padding zeroed) of a message of the type store (rosbags'
-    encoder reads an rclpy message too, slower)."""
+    """The CDR bytes (little endian, padding zeroed) of a flat tuple or a message of the type store
+    (rosbags' encoder reads an rclpy message too, slower)."""
+    if isinstance(msg, tuple):
+        return encode(msg)
     return bytes(typestore().serialize_cdr(msg, msgtype_of(msg)))
+
+
+def stamp_ns(msg: Any) -> int:
+    """The header stamp of a flat tuple, ns."""
+    return int(msg.header_stamp_sec) * NS_PER_S + int(msg.header_stamp_nanosec)
 
 
 def from_cdr(data: bytes, msgtype: str) -> Any:

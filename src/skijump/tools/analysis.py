@@ -83,6 +83,7 @@ from skijump.nodes.convert import (
 )
 from skijump.record import topics
 from skijump.record.bag import Bag, open_bag
+from skijump.record.messages import stamp_ns
 from skijump.sim.histories import Histories
 from skijump.tools.summary_table import (  # noqa: F401 - the columns are part of this module's interface
     ALL_COLUMNS,
@@ -105,10 +106,6 @@ ANALYSIS_TOPICS = (DECK, WIND, PILOT, AIRCRAFT, GEAR, EVENTS)
 
 
 # -- histories -----------------------------------------------------------------------------------------
-def _ns(msg: Any) -> int:
-    return int(msg.header.stamp.sec) * NS_PER_S + int(msg.header.stamp.nanosec)
-
-
 def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
     """The run's time histories (the keys and values of ``RunResult.histories``, plus
     ``carrier_pitch_rate`` in rad/s) and its events, from a bag. Raises BagError if the bag holds no
@@ -121,11 +118,11 @@ def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
     events: list[Event] = []
     by_topic = {DECK: deck, AIRCRAFT: ac, GEAR: gear, WIND: wind, PILOT: pil}
     for m in bag.messages(ANALYSIS_TOPICS):
-        msg = bag.decode(m)
+        msg = bag.decode_flat(m)
         if m.topic == EVENTS:
             events.append(
                 Event(
-                    t=_ns(msg) / NS_PER_S,
+                    t=stamp_ns(msg) / NS_PER_S,
                     kind=msg.kind,
                     value=float(msg.value),
                     detail=msg.detail,
@@ -145,7 +142,7 @@ def histories_from_bag(bag: Bag) -> tuple[dict[str, np.ndarray], list[Event]]:
     hist = Histories(n + 1, [leg.name for leg in gear[0].legs])
     last_w = last_p = None
     for k in range(n + 1):
-        t = _ns(ac[k]) / NS_PER_S
+        t = stamp_ns(ac[k]) / NS_PER_S
         w, p = wind.get(k), pil.get(k)  # absent at the final step: the last inputs, as the runner records
         last_w = wind_from_msg(w, t) if w is not None else last_w
         last_p = pilot_from_msg(p, t) if p is not None else last_p
@@ -162,8 +159,8 @@ def lso_final_from_bag(bag: Bag) -> LsoStatus | None:
         last = m
     if last is None:
         return None
-    msg = bag.decode(last)
-    return lso_status_from_msg(msg, _ns(msg) / NS_PER_S)
+    msg = bag.decode_flat(last)
+    return lso_status_from_msg(msg, stamp_ns(msg) / NS_PER_S)
 
 
 # -- the summary (one implementation) --------------------------------------------------------------------

@@ -17,11 +17,12 @@ from pathlib import Path
 
 from skijump.errors import SkijumpError
 from skijump.nodes.convert import stream_messages
-from skijump.nodes.recorder import clock_messages, stamp_ns
+from skijump.nodes.recorder import clock_messages
 from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LiveView
+from skijump.record.messages import stamp_ns
 from skijump.record.steptable import STREAMS
 from skijump.sim.lockstep import dt_to_ns
 from skijump.sim.runner import RunResult, run
