@@ -18,6 +18,7 @@ from skijump.models.deck import Deck
 from skijump.models.states import AircraftState, CarrierState
 from skijump.nodes import standard_msgs as S
 from skijump.record.live import LiveView
+from skijump.record.messages import from_cdr, to_cdr
 from skijump.sim.scenario import validate_scenario
 from skijump.tools.inprocess import run_in_process
 
@@ -55,6 +56,11 @@ def carrier_state(position, euler, velocity=(0.0, 0.0, 0.0), omega=(0.0, 0.0, 0.
                         np.array(omega, float), z, np.eye(3))
 
 
+def nested(msg):
+    """A flat tuple as rosbags' message (attribute access like the ROS message's), through its bytes."""
+    return from_cdr(to_cdr(msg), msg.__msgtype__)
+
+
 def aircraft_state(position, euler, velocity=(0.0, 0.0, 0.0)) -> AircraftState:
     z = np.zeros(3)
     return AircraftState(0.0, "airborne", z, z, z, np.array(position, float), np.array(velocity, float),
@@ -67,7 +73,7 @@ def test_a_known_pose_maps_to_the_published_transform_rep103() -> None:
     th, ph = math.radians(10.0), math.radians(3.0)
     c = carrier_state((100.0, 5.0, -2.0), (ph, th, 0.0))
     a = aircraft_state((50.0, 0.0, -30.0), (0.0, 0.0, 0.0))
-    tf = {t.child_frame_id: t for t in S.poses(0, c, a).transforms + S.static_transforms(0).transforms}
+    tf = {t.child_frame_id: t for t in nested(S.poses(0, c, a)).transforms + nested(S.static_transforms(0)).transforms}
     assert {k: t.header.frame_id for k, t in tf.items()} == S.PARENT
     deck = tf[S.CARRIER].transform
     assert (deck.translation.x, deck.translation.y, deck.translation.z) == (100.0, 5.0, -2.0)
@@ -88,7 +94,7 @@ def test_a_known_pose_maps_to_the_published_transform_rep103() -> None:
 def test_odometry_twist_is_in_the_child_frame() -> None:
     """Yawed 90 deg (bow east) and moving north at 10 m/s: in S that is 10 m/s to port (-y_S)."""
     c = carrier_state((0.0, 0.0, 0.0), (0.0, 0.0, math.pi / 2), velocity=(10.0, 0.0, 0.0), omega=(0.0, 0.01, 0.0))
-    m = S.carrier_odometry(5, c)
+    m = nested(S.carrier_odometry(5, c))
     assert (m.header.frame_id, m.child_frame_id) == (S.WORLD_NED, S.CARRIER)
     lin = m.twist.twist.linear
     np.testing.assert_allclose((lin.x, lin.y, lin.z), (0.0, -10.0, 0.0), atol=1e-12)

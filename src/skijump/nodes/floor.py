@@ -2,8 +2,8 @@
 
 For a node of a given kind it subscribes to the same inputs, with the same step lags, and publishes
 messages of the same types on the same topics, at the same steps, as the real node, but computes
-nothing: every output is the message type's default with its ``step`` (and header stamp) set, and
-signed like any other. ``./skijump bench run`` runs the floor beside the real run
+nothing: every output is the message type's default flat tuple (:mod:`skijump.record.codec`) with
+its ``step`` (and header stamp) set, and signed like any other. ``./skijump bench run`` runs the floor beside the real run
 (``python -m skijump.tools.launcher SCENARIO --floor``): the real run's wall time over the floor's
 is the share the models add to the messaging.
 
@@ -23,8 +23,7 @@ from skijump.nodes.participant import LockstepNode
 from skijump.nodes.recorder import DERIVED_QOS, publish_derived
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.params import Config
-from skijump.record.codec import default
-from skijump.record.messages import default_message, time_msg, to_cdr
+from skijump.record.codec import default, encode
 from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAM_OF_TOPIC, STREAMS, in_bundles, message_class
 from skijump.units import NS_PER_S
 
@@ -76,16 +75,18 @@ class FloorNode(LockstepNode):
             self._publish(0)
 
     def _publish(self, step: int) -> None:
-        stamp = time_msg(step * self._dt_ns)
+        sec, nanosec = divmod(step * self._dt_ns, NS_PER_S)
         for pub, msgtype, topic in self.outputs:
-            if topic in STREAM_OF_TOPIC:  # a flat tuple, signed and encoded as a node's output stream
-                sec, nanosec = divmod(step * self._dt_ns, NS_PER_S)
-                pub.publish(default(msgtype)._replace(step=step, header_stamp_sec=sec, header_stamp_nanosec=nanosec))
-                continue
-            msg = default_message(msgtype)  # a standard message the recorder derives: rosbags' class
-            if hasattr(msg, "header"):
-                msg.header.stamp = stamp
-            publish_derived(pub, topic, to_cdr(msg))
+            msg = default(msgtype)  # a flat tuple, as the nodes' streams and the recorder's per-step messages
+            fields = msg._fields
+            if "step" in fields:
+                msg = msg._replace(step=step)
+            if "header_stamp_sec" in fields:
+                msg = msg._replace(header_stamp_sec=sec, header_stamp_nanosec=nanosec)
+            if topic in STREAM_OF_TOPIC:
+                pub.publish(msg)  # signed and encoded, as a node's output stream
+            else:
+                publish_derived(pub, topic, encode(msg))
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         if not final or self.floor.at_final:

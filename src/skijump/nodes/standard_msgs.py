@@ -16,6 +16,9 @@ are the inertial poses of S and B (/tf, every step). A transform ``parent -> chi
 child's origin in the parent frame and the rotation taking child components to parent components
 (``R_IS`` for ``world_ned -> carrier_frd``), as tf2 defines it.
 
+The messages of every step (/tf and the odometries) are flat tuples (:mod:`skijump.record.codec`,
+built by position), the few others rosbags' classes; :func:`skijump.record.messages.to_cdr` encodes both.
+
 Odometry (``/carrier/odom``, ``/aircraft/odom``): pose of the child frame in ``world_ned``, twist in
 the child frame (nav_msgs' convention): linear velocity ``R_SI v_I`` (``R_BI v_I``), angular velocity
 ``omega_S`` (``omega_B``); covariances zero (the simulation's exact state). Markers: the deck and
@@ -36,15 +39,14 @@ from skijump.models.frames import euler_to_matrix, matrix_to_quat
 from skijump.models.states import AircraftState, CarrierState
 from skijump.nodes import topics
 from skijump.params import Config, Number, Section, load_data_file
+from skijump.record.codec import flat_type
 from skijump.record.messages import default_message, message_type, point, time_msg, vector3
 from skijump.units import NS_PER_S
 
-Header = message_type("std_msgs/msg/Header")
-Point, Quaternion, Pose, Twist, Transform, TransformStamped = (
-    message_type(f"geometry_msgs/msg/{n}") for n in ("Point", "Quaternion", "Pose", "Twist", "Transform", "TransformStamped"))
-PoseWithCovariance, TwistWithCovariance = (message_type(f"geometry_msgs/msg/{n}") for n in ("PoseWithCovariance",
-                                                                                           "TwistWithCovariance"))
-Odometry, TFMessage = message_type("nav_msgs/msg/Odometry"), message_type("tf2_msgs/msg/TFMessage")
+Header, Point = message_type("std_msgs/msg/Header"), message_type("geometry_msgs/msg/Point")
+TransformStamped, TFMessage = flat_type("geometry_msgs/msg/TransformStamped"), flat_type("tf2_msgs/msg/TFMessage")
+Odometry = flat_type("nav_msgs/msg/Odometry")
+NO_COVARIANCE = (0.0,) * 36  # an odometry's covariances: the simulation's state is exact
 ColorRGBA, Marker = message_type("std_msgs/msg/ColorRGBA"), message_type("visualization_msgs/msg/Marker")
 MarkerArray = message_type("visualization_msgs/msg/MarkerArray")
 
@@ -76,21 +78,22 @@ def scene_sizes(scenario: Config) -> tuple[float, float, float]:
     return float(carrier["deck_width_m"]), float(aircraft["length_m"]), float(scenario.aircraft.span_m)
 
 
-def _quat(q: Any) -> Any:
-    return Quaternion(w=float(q[0]), x=float(q[1]), y=float(q[2]), z=float(q[3]))
+def _xyzw(q: Any) -> tuple[float, float, float, float]:
+    """A quaternion (w, x, y, z) in a message's order of fields (x, y, z, w)."""
+    return float(q[1]), float(q[2]), float(q[3]), float(q[0])
 
 
 def transform(t_ns: int, parent: str, child: str, origin: Any, q_wxyz: Any) -> Any:
     """``parent -> child``: the child's origin in the parent (m), the rotation (w, x, y, z) taking
     child components to parent components."""
-    return TransformStamped(header=Header(stamp=time_msg(t_ns), frame_id=parent), child_frame_id=child,
-                            transform=Transform(translation=vector3(origin), rotation=_quat(q_wxyz)))
+    return TransformStamped(*divmod(t_ns, NS_PER_S), parent, child, float(origin[0]), float(origin[1]), float(origin[2]),
+                            *_xyzw(q_wxyz))
 
 
 def static_transforms(t_ns: int) -> Any:
     """/tf_static: ``world -> world_ned`` (NED to ENU) and ``base_link_frd -> base_link`` (FRD to FLU)."""
-    return TFMessage(transforms=[transform(t_ns, WORLD, WORLD_NED, (0.0, 0.0, 0.0), NED_TO_ENU),
-                                 transform(t_ns, BODY, BASE_LINK, (0.0, 0.0, 0.0), FRD_TO_FLU)])
+    return TFMessage((transform(t_ns, WORLD, WORLD_NED, (0.0, 0.0, 0.0), NED_TO_ENU),
+                      transform(t_ns, BODY, BASE_LINK, (0.0, 0.0, 0.0), FRD_TO_FLU)))
 
 
 def _R(euler: Any) -> np.ndarray:
@@ -99,18 +102,17 @@ def _R(euler: Any) -> np.ndarray:
 
 def poses(t_ns: int, carrier: CarrierState, aircraft: AircraftState) -> Any:
     """/tf: the inertial poses of S (``world_ned -> carrier_frd``) and B (``world_ned -> base_link_frd``)."""
-    return TFMessage(transforms=[transform(t_ns, WORLD_NED, CARRIER, carrier.position_I, matrix_to_quat(_R(carrier.euler))),
-                                 transform(t_ns, WORLD_NED, BODY, aircraft.position_I, matrix_to_quat(_R(aircraft.euler_I)))])
+    return TFMessage((transform(t_ns, WORLD_NED, CARRIER, carrier.position_I, matrix_to_quat(_R(carrier.euler))),
+                      transform(t_ns, WORLD_NED, BODY, aircraft.position_I, matrix_to_quat(_R(aircraft.euler_I)))))
 
 
 def odometry(t_ns: int, child: str, position_I: Any, euler: Any, velocity_I: Any, omega: Any) -> Any:
     """Pose of ``child`` in ``world_ned``; twist in ``child`` (linear ``R^T v_I``, angular ``omega``)."""
     R = _R(euler)
-    pose = Pose(position=point(position_I), orientation=_quat(matrix_to_quat(R)))
-    twist = Twist(linear=vector3(R.T @ np.asarray(velocity_I, dtype=float)), angular=vector3(omega))
-    return Odometry(header=Header(stamp=time_msg(t_ns), frame_id=WORLD_NED), child_frame_id=child,
-                    pose=PoseWithCovariance(pose=pose, covariance=np.zeros(36)),
-                    twist=TwistWithCovariance(twist=twist, covariance=np.zeros(36)))
+    linear = R.T @ np.asarray(velocity_I, dtype=float)
+    return Odometry(*divmod(t_ns, NS_PER_S), WORLD_NED, child, *np.asarray(position_I, dtype=float)[:3].tolist(),
+                    *_xyzw(matrix_to_quat(R)), NO_COVARIANCE, *linear.tolist(),
+                    *np.asarray(omega, dtype=float)[:3].tolist(), NO_COVARIANCE)
 
 
 def carrier_odometry(t_ns: int, c: CarrierState) -> Any:
