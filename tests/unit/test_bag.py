@@ -63,6 +63,31 @@ def digest(folder: Path) -> dict[str, str]:
     return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.iterdir())}
 
 
+def test_the_fast_message_append_writes_the_bag_rosbags_writes(scenario, reference: Path, chunked: Path, tmp_path: Path) -> None:
+    # BagWriter packs a message record itself (skijump.record.bag._mcap_append) with rosbags'
+    # bookkeeping: the bag must be the one rosbags' own Writer.write makes of the same messages,
+    # file for file and byte for byte (chunks, indexes, statistics, metadata); chunks end by size too
+    def write(path: Path, fast: bool, copies: int) -> Path:
+        with BagWriter(path, scenario_text(scenario)) as w:
+            if not fast:
+                w._append = w._writer.write
+            for k in range(copies):
+                for topic, t, data in messages(reference):
+                    if topic == "/clock" and t and (t // 10_000_000) % 10 == 0:
+                        w.flush()
+                    w.write_cdr(topic, t + k * 10**10, data)
+        return path
+
+    for copies in (1, 8):  # 8 runs' messages: a chunk fills past rosbags' 1 MiB between two flushes
+        fast = write(tmp_path / "fast" / f"bag{copies}", True, copies)  # one name: the files name the bag
+        slow = write(tmp_path / "slow" / f"bag{copies}", False, copies)
+        names = sorted(p.name for p in fast.iterdir())
+        assert names == sorted(p.name for p in slow.iterdir())
+        for name in names:
+            assert (fast / name).read_bytes() == (slow / name).read_bytes(), name
+    assert messages(tmp_path / "fast" / "bag1") == messages(chunked)
+
+
 def test_every_chunk_carries_a_crc_that_verifies(chunked: Path) -> None:
     check = check_chunks(next(chunked.glob("*.mcap")))
     assert check.chunks == 21 and check.verified == 21 and check.damaged == []  # steps 0-199 in 20 chunks, then 200

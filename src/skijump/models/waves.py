@@ -17,6 +17,7 @@ Sea states: Bales (1983) North Atlantic table, data/sea_states.yaml (physics dat
 from __future__ import annotations
 
 import math
+from functools import cache
 
 import numpy as np
 
@@ -40,8 +41,13 @@ SEA_STATES = {f"ss{n}": SEA_STATE for n in (3, 4, 5, 6)}
 
 def sea_state(number: int):
     """The Bales table row (a Config) for sea state 3..6."""
-    table = load_data_file("sea_states.yaml", SEA_STATES)
-    return table[f"ss{number}"]
+    return _sea_states()[f"ss{number}"]
+
+
+@cache
+def _sea_states() -> dict:
+    """The sea-state table, read once a process (a file of the installed package)."""
+    return load_data_file("sea_states.yaml", SEA_STATES)
 
 
 class WaveSpectrum:

@@ -100,6 +100,7 @@ class BagWriter:
             for topic, msgtype in (topics or RECORDED_TOPICS).items()
         }
         self.counts = dict.fromkeys(self._conns, 0)
+        self._append = _mcap_append(self._writer) or self._writer.write
         self._closed = False
 
     def write(self, topic: str, time_ns: int, cdr: bytes) -> bytes:
@@ -112,7 +113,7 @@ class BagWriter:
     def write_cdr(self, topic: str, time_ns: int, cdr: bytes) -> bytes:
         """Write bytes already in rosbags' encoding (:func:`skijump.record.messages.to_cdr`, or cut
         from such bytes) as they are; returns them."""
-        self._writer.write(self._conns[topic], time_ns, cdr)
+        self._append(self._conns[topic], time_ns, cdr)
         self.counts[topic] += 1
         return cdr
 
@@ -216,11 +217,47 @@ def _checksum_chunks(storage: Any) -> None:
     storage.close_chunk = close_chunk
 
 
+def _mcap_append(writer: Any) -> Any:
+    """For an MCAP bag, a faster ``writer.write(connection, time_ns, data)``: the same bookkeeping
+    as rosbags' ``Writer.write`` and ``McapWriter.write`` (counts, time bounds, the chunk's message
+    index) and the same message record, packed in one struct (rosbags builds it field by field in
+    a BytesIO: 4.5 us a message, a third of the recorder's bag). None for sqlite3.
+    ``tests/unit/test_bag.py`` holds the bags written both ways byte for byte equal."""
+    storage = writer.storage
+    if not hasattr(storage, "close_chunk") or writer.compression_mode.name != "NONE":
+        return None
+
+    def append(conn: Any, time_ns: int, data: bytes) -> None:
+        if conn.id not in writer.counts:
+            writer.write(conn, time_ns, data)  # rosbags' own errors for a connection it does not hold
+            return
+        writer.counts[conn.id] += 1
+        writer.min_timestamp = min(time_ns, writer.min_timestamp)
+        writer.max_timestamp = max(time_ns, writer.max_timestamp)
+        storage.message_start_time = min(time_ns, storage.message_start_time)
+        storage.message_end_time = max(time_ns, storage.message_end_time)
+        storage.channel_stats[conn.id] += 1
+        chunk = storage.chunk
+        chunk.message_start_time = min(time_ns, chunk.message_start_time)
+        chunk.message_end_time = max(time_ns, chunk.message_end_time)
+        bio = chunk.bio
+        chunk.msgs[conn.id].append((time_ns, bio.tell()))
+        bio.write(_MESSAGE.pack(_MESSAGE_OP, _MESSAGE_FIELDS + len(data), conn.id, 0, time_ns, time_ns))
+        bio.write(data)
+        if bio.tell() > _CHUNK_LIMIT:
+            storage.close_chunk()
+
+    return append
+
+
 # MCAP (https://mcap.dev/spec): magic, then records (opcode u8, length u64, body); a chunk's body is
 # start u64, end u64, uncompressed size u64, CRC-32 u32, compression (u32 + text), records (u64 + bytes)
 _MAGIC = b"\x89MCAP0\r\n"
 _CHUNK, _FOOTER = 0x06, 0x02
 _CRC_AT = 1 + 8 + 24  # offset of the CRC from the start of a chunk record
+# a message record: opcode, length, then channel id u16, sequence u32, log and publish time u64, data
+_MESSAGE, _MESSAGE_OP, _MESSAGE_FIELDS = struct.Struct("<BQHIQQ"), 0x05, 2 + 4 + 8 + 8
+_CHUNK_LIMIT = 2**20  # rosbags' McapWriter ends a chunk past this many bytes
 
 
 @dataclass
