@@ -190,6 +190,11 @@ def _compile(lay: _Layout, source: Callable[[_Layout, str, bool], _Source], orde
     return namespace["f"]
 
 
+def _write_string(expr: str) -> list[str]:
+    """Lines that append string ``expr`` at an aligned position: length with the NUL, bytes, NUL."""
+    return [f"b = {expr}.encode()", "out += U.pack(len(b) + 1)", "out += b", "out += Z[1]"]
+
+
 def _encoder_source(lay: _Layout, order: str, top: bool) -> _Source:
     """``f(msg, out)``: append the CDR of flat tuple ``msg`` to ``out`` (a bytearray that holds the
     encapsulation header and anything before it)."""
@@ -204,7 +209,7 @@ def _encoder_source(lay: _Layout, order: str, top: bool) -> _Source:
 
     def string(expr: str) -> None:
         align(4)
-        src.add(f"b = {expr}.encode()", "out += U.pack(len(b) + 1)", "out += b", "out += Z[1]")
+        src.add(*_write_string(expr))
         src.pos = None
 
     i = 0
@@ -235,9 +240,7 @@ def _encoder_source(lay: _Layout, order: str, top: bool) -> _Source:
             if step[1] < 0:
                 align(4)
                 src.add(f"out += U.pack(len(m[{i}]))")
-            src.add(f"for t in m[{i}]:")
-            src.add("    out += Z[-(len(out) - 4) % 4]", "    b = t.encode()", "    out += U.pack(len(b) + 1)",
-                    "    out += b", "    out += Z[1]")
+            src.add(f"for t in m[{i}]:", "    out += Z[-(len(out) - 4) % 4]", *("    " + line for line in _write_string("t")))
         else:  # _ARRAY
             align(step[2])
             src.add(f"out += {src.name('S', struct.Struct(order + step[1] * step[3]))}.pack(*m[{i}])")
@@ -245,6 +248,14 @@ def _encoder_source(lay: _Layout, order: str, top: bool) -> _Source:
         i += 1
     src.add("return None")
     return src
+
+
+def _read_string(before: str, after: str = "", n: str = "n") -> list[str]:
+    """Lines that read the string at ``pos`` (aligned) into ``before`` + its text + ``after``."""
+    return [f"{n} = U.unpack_from(data, pos)[0]", f"end = pos + 4 + {n}",
+            f"if {n} < 1 or end > len(data) or data[end - 1]:",
+            f"    raise ValueError(f'a string of {{{n}}} bytes at {{pos}} in {{len(data)}}')",
+            f"{before}data[pos + 4:end - 1].decode(){after}", "pos = end"]
 
 
 def _decoder_source(lay: _Layout, order: str, top: bool) -> _Source:
@@ -267,13 +278,18 @@ def _decoder_source(lay: _Layout, order: str, top: bool) -> _Source:
             src.add(f"pos = {src.pos}")
             src.pos = None
 
+    def fixed(target: str, st: struct.Struct, n_align: int) -> None:
+        align(n_align)
+        src.add(f"{target} = {src.name('S', st)}.unpack_from(data, {at()})")
+        if src.pos is None:
+            src.add(f"pos += {st.size}")
+        else:
+            src.pos += st.size
+
     def string(target: str) -> None:
         align(4)
         dynamic()
-        src.add("n = U.unpack_from(data, pos)[0]", "end = pos + 4 + n",
-                "if n < 1 or end > len(data) or data[end - 1]:",
-                "    raise ValueError(f'a string of {n} bytes at {pos} in {len(data)}')",
-                f"{target} = data[pos + 4:end - 1].decode()", "pos = end")
+        src.add(*_read_string(f"{target} = "))
 
     def count() -> None:
         align(4)
@@ -284,13 +300,7 @@ def _decoder_source(lay: _Layout, order: str, top: bool) -> _Source:
     for k, step in enumerate(lay.steps):
         kind = step[0]
         if kind == _RUN:
-            st = struct.Struct(order + step[1])
-            align(step[2])
-            src.add(f"r{k} = {src.name('S', st)}.unpack_from(data, {at()})")
-            if src.pos is None:
-                src.add(f"pos += {st.size}")
-            else:
-                src.pos += st.size
+            fixed(f"r{k}", struct.Struct(order + step[1]), step[2])
             parts.append(f"r{k}")
             continue
         if kind == _STR:
@@ -318,19 +328,11 @@ def _decoder_source(lay: _Layout, order: str, top: bool) -> _Source:
             else:
                 dynamic()
                 src.add(f"n = {step[1]}")
-            src.add(f"v{k} = []", "for _ in range(n):", "    pos += -(pos - 4) % 4", "    c = U.unpack_from(data, pos)[0]",
-                    "    end = pos + 4 + c", "    if c < 1 or end > len(data) or data[end - 1]:",
-                    "        raise ValueError(f'a string of {c} bytes at {pos} in {len(data)}')",
-                    f"    v{k}.append(data[pos + 4:end - 1].decode())", "    pos = end")
+            src.add(f"v{k} = []", "for _ in range(n):", "    pos += -(pos - 4) % 4",
+                    *("    " + line for line in _read_string(f"v{k}.append(", ")", "c")))
             parts.append(f"(tuple(v{k}),)")
         else:  # _ARRAY
-            st = struct.Struct(order + step[1] * step[3])
-            align(step[2])
-            src.add(f"v{k} = {src.name('S', st)}.unpack_from(data, {at()})")
-            if src.pos is None:
-                src.add(f"pos += {st.size}")
-            else:
-                src.pos += st.size
+            fixed(f"v{k}", struct.Struct(order + step[1] * step[3]), step[2])
             parts.append(f"(v{k},)")
     dynamic()
     src.add(f"return tuple.__new__(cls, {' + '.join(parts) or '()'}), pos")
