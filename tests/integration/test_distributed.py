@@ -45,6 +45,9 @@ def test_distributed_run_equals_in_process_run(short_paper: Path, tmp_path: Path
 
     dist, inproc = open_bag(tmp_path / "dist" / "bag"), open_bag(tmp_path / "inproc")
     assert dist.complete and inproc.complete
+    # nothing foreign in a run of its own nodes, the early end's surplus of the final step included
+    # (made before its producer knew the step was final: not a foreign message)
+    assert dist.extra["skijump.foreign_messages"] == "0" and "foreign" not in res.stdout, res.stdout[-3000:]
     a = [(m.topic, m.time_ns, m.data) for m in dist.messages()]
     b = [(m.topic, m.time_ns, m.data) for m in inproc.messages()]
     # identical: same messages, same order, same bytes (both drive the same steppers in the same

@@ -171,6 +171,21 @@ def test_gate_at_the_final_step_awaits_and_hands_over_only_its_inputs() -> None:
     assert gate.held == {"deck": {}, "wind": {}}  # the final step's unawaited wind left the gate too
 
 
+def test_the_final_steps_unawaited_inputs_are_told_apart_from_impossible_ones() -> None:
+    # a run that ends early: the airwake computes the wind of the step that turns out final before
+    # the final grant tells it so, and the recorder (which does not await wind there) may get it
+    # after doing that step. That wind is nobody's mistake; a message of an earlier step, of an
+    # input the final step awaits, or with a lag that puts it elsewhere, is no such message
+    gate = StepGate(final_step=9000)
+    gate.declare("deck", on_final=True)
+    gate.declare("wind")
+    gate.declare("late", lag=1)
+    assert not gate.unawaited("wind", 2973)  # the final step is not known yet
+    gate.end_at(2973)
+    assert gate.unawaited("wind", 2973) and gate.unawaited("late", 2972)
+    assert not gate.unawaited("deck", 2973) and not gate.unawaited("wind", 2972) and not gate.unawaited("late", 2973)
+
+
 def test_a_final_grant_lowers_the_grant_and_ends_a_node_that_passed_it() -> None:
     gate = StepGate(final_step=100)
     gate.on_grant(8, False)

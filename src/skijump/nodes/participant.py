@@ -251,9 +251,12 @@ class LockstepNode(Completion, Node):
         """Hold ``msg`` (decoded from ``data``) as input ``name`` of its step, or drop it as
         foreign: not this run's, an out-of-range enumeration, a step already past or beyond the
         run, or a second, different message for a step (the first is kept: without a run key the
-        two cannot be told apart). ``verified``: run id and tag were checked by the caller."""
+        two cannot be told apart). A message of the final step that the step does not await (an
+        early end) is left, not counted. ``verified``: run id and tag were checked by the caller."""
         step = int(msg.step)
         why = (None if verified else self.signer.problem(topic, msg, data)) or enum_problem(msg)
+        if why is None and self.gate.unawaited(name, step):
+            return False  # the final step's, made before its producer knew the run ends there: not foreign
         if why is None and not self.gate.last_step - self.gate.inputs[name][0] < step <= self._final_step:
             why = f"step {step} is impossible now (last step done {self.gate.last_step}, final {self._final_step})"
         held = self.gate.held[name].get(step)

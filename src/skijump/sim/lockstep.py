@@ -277,6 +277,13 @@ class StepGate:
         """Step ``step`` is the final one."""
         self.final_step, self.final_known = step, True
 
+    def unawaited(self, name: str, step: int) -> bool:
+        """Whether the message of input ``name`` for ``step`` (its step field) belongs to the final
+        step, which does not await that input: a producer that did not know yet that the run ends
+        there (an early end) made it, and no step will read it."""
+        lag, on_final = self.inputs[name]
+        return self.final_known and not on_final and step + lag == self.final_step
+
     @property
     def finished(self) -> bool:
         """The final step is known and done (or passed: a node that works ahead)."""
