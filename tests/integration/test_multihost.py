@@ -47,9 +47,10 @@ def run_on_hosts(net: TestNet, scenario: Path, out: Path, domain_id: int, layout
     texts = {}
     deadline = time.monotonic() + RUN_TIMEOUT_S
     for host, proc in procs.items():
-        text, _ = proc.communicate(timeout=max(1.0, deadline - time.monotonic()))
-        texts[host] = text
-        assert proc.returncode == 0, f"host {host}:\n{text[-3000:]}"
+        texts[host], _ = proc.communicate(timeout=max(1.0, deadline - time.monotonic()))
+    # every host's output when one fails: the cause is often on another host than the one that reports it
+    assert all(p.returncode == 0 for p in procs.values()), "\n".join(
+        f"host {h} (exit {p.returncode}):\n{texts[h][-3000:]}" for h, p in procs.items())
     return texts
 
 
