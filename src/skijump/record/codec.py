@@ -14,9 +14,10 @@ CDR, padding zeroed: ``tests/unit/test_codec.py`` checks it for every type of th
 :func:`decode` reads little- or big-endian CDR, ignoring the padding the transport may add at the
 end. Each type's encoding is a short list of steps compiled once from its definition: runs of
 primitives as one ``struct`` each (their alignment padding inside the run is fixed once the run's
-start is aligned), strings, sequences. That is what the nodes exchange on every data topic: a
-fifth of the time of building rosbags' nested dataclasses and encoding or decoding them
-(``docs/performance.md``), which the bags and the analysis still use.
+start is aligned), strings, sequences, written as Python source and compiled. That is what the
+nodes exchange on every data topic: about a third of the time of building rosbags' nested
+dataclasses and encoding or decoding them (``docs/performance.md``), which the figures and the
+tests still use.
 
 Bytes that are not a message of the type raise :class:`MalformedMessage`.
 """
