@@ -20,7 +20,6 @@ clock timeout.
 
 from __future__ import annotations
 
-import resource
 import secrets
 import time
 from collections.abc import Callable
@@ -38,7 +37,7 @@ from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
 from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages
-from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s
+from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, peak_rss_mb, process_cpu_s
 from skijump.params import Config
 from skijump.record.bundle import MalformedBundle, pack, unpack
 from skijump.record.codec import MalformedMessage, decode, default, encode, flat_type
@@ -361,7 +360,7 @@ class LockstepNode(Completion, Node):
         self.send_bundle()  # what was published since the last acknowledgement (a failed or interrupted run)
         self.on_close(reason)
         steps = self.gate.last_step + 1
-        rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: kB
+        rss_mb = peak_rss_mb()
         self.get_logger().info(f"compute {self.compute_s:.3f} s (on-step CPU {self.compute_cpu_s:.2f} s) in {steps} steps, "
                                f"{cpu_line(self._cpu_registered)}, peak RSS {rss_mb:.0f} MB ({reason})")  # fmt: skip
 

@@ -84,6 +84,11 @@ def process_cpu_s() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
+def peak_rss_mb() -> float:
+    """Peak resident set size of this process so far, MiB (Linux reports it in kB)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
 def cpu_line(since: float) -> str:
     """The CPU part of a node's last line: the whole process's, and the part since ``since`` (its
     CPU when the run began for it), which ``./skijump bench run`` adds up over the nodes."""

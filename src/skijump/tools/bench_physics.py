@@ -15,12 +15,12 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
-import resource
 import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
 
+from skijump.nodes.runtime import peak_rss_mb
 from skijump.sim.runner import run
 from skijump.sim.scenario import load_scenario
 from skijump.tools.analysis import summary_from_result
@@ -28,11 +28,6 @@ from skijump.tools.analysis import summary_from_result
 JSBSIM_SECONDS = 15.0
 JSBSIM_DT = 0.001
 REPEATS = 3
-
-
-def peak_rss_mb() -> float:
-    """Peak resident set size of this process, MiB (Linux reports kB)."""
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def physics_rtf(path: Path) -> tuple[float, float, dict]:

@@ -19,13 +19,13 @@ from __future__ import annotations
 import argparse
 import os
 import re
-import resource
 import tempfile
 import time
 from pathlib import Path
 
 import yaml
 
+from skijump.nodes.runtime import peak_rss_mb
 from skijump.params import Config
 from skijump.record.bag import open_bag
 from skijump.sim.scenario import load_scenario, scenario_document
@@ -71,7 +71,7 @@ def main(args: argparse.Namespace, domain: int) -> int:
         inproc_wall = time.perf_counter() - t0
         sim_s = float(result.t[-1])
         print(f"in_process_wall_s={inproc_wall:.2f}  in_process_rtf={sim_s / inproc_wall:.2f}  "
-              f"in_process_peak_rss_mb={resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0:.0f}")
+              f"in_process_peak_rss_mb={peak_rss_mb():.0f}")
 
         dist_steps, dist_wall, dist_cpu, text = _distributed(path, scenario, Path(tmp) / "dist", domain, floor=False)
         # the floor runs as many steps as the run did (its nodes never end a run early)
