@@ -109,7 +109,7 @@ class RecorderNode(LockstepNode):
         self.live = _live_from_env()
 
     def _receiver(self, name: str, topic: str) -> Any:
-        """What to do with a message of stream ``name`` (decoded by rosbags)."""
+        """What to do with a message of stream ``name`` (a flat tuple, with the bytes it was decoded from)."""
         held = self.many.get(name)
 
         def on_msg(msg: Any, data: bytes) -> None:

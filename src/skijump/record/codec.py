@@ -33,7 +33,7 @@ from typing import Any
 from skijump.errors import SkijumpError
 from skijump.record.bag import typestore
 
-# rosbags' node types of a field definition (rosbags.interfaces.Nodetype), by value
+# rosbags' node types of a field definition (rosbags.interfaces.Nodetype), by value (also for skijump.record.messages)
 BASE, NAME, ARRAY, SEQUENCE = 1, 2, 3, 4
 # struct format character and size (= CDR alignment) of each primitive type
 _PRIMITIVES = {"bool": "?", "byte": "B", "char": "B", "int8": "b", "uint8": "B", "int16": "h", "uint16": "H",
@@ -43,6 +43,11 @@ _HEADER_LE = b"\x00\x01\x00\x00"  # CDR encapsulation: little endian, no options
 
 # the steps of an encoding (_compile)
 _RUN, _STR, _SEQ_MSG, _SEQ_NUM, _SEQ_BYTES, _SEQ_STR, _ARRAY = range(7)
+
+
+def _zero(char: str) -> Any:
+    """The default value of a primitive of struct format ``char``: False, 0.0 or 0."""
+    return False if char == "?" else 0.0 if char in "fd" else 0
 
 
 class MalformedMessage(SkijumpError):
@@ -81,7 +86,7 @@ class _Layout:
             if node == BASE and desc[0] in _PRIMITIVES:
                 char = _PRIMITIVES[desc[0]]
                 self._run.append((char, struct.calcsize(char)))
-                self.defaults.append(False if char == "?" else 0.0 if char in "fd" else 0)
+                self.defaults.append(_zero(char))
             elif node == BASE and desc[0] in _STRINGS:
                 self._step(_STR)
                 self.defaults.append("")
@@ -106,7 +111,7 @@ class _Layout:
             size = struct.calcsize(char)
             if node == ARRAY:
                 self._step(_ARRAY, char, size, length)
-                self.defaults.append((False if char == "?" else 0.0 if char in "fd" else 0,) * length)
+                self.defaults.append((_zero(char),) * length)
             elif char == "B":
                 self._step(_SEQ_BYTES)
                 self.defaults.append(b"")

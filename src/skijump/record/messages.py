@@ -25,11 +25,9 @@ from typing import Any
 import numpy as np
 
 from skijump.record.bag import typestore
-from skijump.record.codec import encode
+from skijump.record.codec import ARRAY, BASE, NAME, encode
 from skijump.units import NS_PER_S
 
-# rosbags' node types of a field definition (rosbags.interfaces.Nodetype), by value
-_BASE, _NAME, _ARRAY, _SEQUENCE = 1, 2, 3, 4
 _NUMPY = {"bool": np.bool_, "byte": np.uint8, "char": np.uint8, "int8": np.int8, "uint8": np.uint8,
           "int16": np.int16, "uint16": np.uint16, "int32": np.int32, "uint32": np.uint32,
           "int64": np.int64, "uint64": np.uint64, "float32": np.float32, "float64": np.float64}  # fmt: skip
@@ -101,17 +99,17 @@ def _default_factory(msgtype: str) -> Callable[[], Any]:
 
 
 def _field_default(node: int, desc: Any) -> Callable[[], Any]:
-    if node == _NAME:
+    if node == NAME:
         return _default_factory(desc)
-    if node == _BASE:
+    if node == BASE:
         kind = desc[0]
         value: Any = "" if kind in ("string", "wstring") else False if kind == "bool" else 0.0 if kind.startswith("float") else 0
         return lambda: value
     (sub, subdesc), length = desc
-    if sub == _BASE and subdesc[0] in _NUMPY:
+    if sub == BASE and subdesc[0] in _NUMPY:
         dtype = _NUMPY[subdesc[0]]
-        size = length if node == _ARRAY else 0
+        size = length if node == ARRAY else 0
         return lambda: np.zeros(size, dtype=dtype)
     element = _field_default(sub, subdesc)
-    count = length if node == _ARRAY else 0
+    count = length if node == ARRAY else 0
     return lambda: [element() for _ in range(count)]
