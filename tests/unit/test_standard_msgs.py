@@ -8,6 +8,7 @@ import json
 import math
 import threading
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -15,8 +16,10 @@ import yaml
 
 from foxglove_client import receive_tf
 from skijump.models.deck import Deck
+from skijump.models.frames import euler_to_matrix, matrix_to_quat
 from skijump.models.states import AircraftState, CarrierState
 from skijump.nodes import standard_msgs as S
+from skijump.nodes.convert import aircraft_to_msg, carrier_to_msg
 from skijump.record.live import LiveView
 from skijump.record.messages import from_cdr, to_cdr
 from skijump.sim.scenario import validate_scenario
@@ -50,10 +53,11 @@ def rotate(q, v) -> np.ndarray:
     return v + 2.0 * w * np.cross(u, v) + 2.0 * np.cross(u, np.cross(u, v))
 
 
-def carrier_state(position, euler, velocity=(0.0, 0.0, 0.0), omega=(0.0, 0.0, 0.0)) -> CarrierState:
-    z = np.zeros(3)
-    return CarrierState(0.0, np.array(position, float), np.array(velocity, float), z, np.array(euler, float), z,
-                        np.array(omega, float), z, np.eye(3))
+def carrier_state(position, euler, velocity=(0.0, 0.0, 0.0), omega=(0.0, 0.0, 0.0)) -> Any:
+    """The DeckState message of a carrier at ``position`` with ``euler`` (rad), moving."""
+    z, e = np.zeros(3), np.array(euler, float)
+    return carrier_to_msg(CarrierState(0.0, np.array(position, float), np.array(velocity, float), z, e, z,
+                                       np.array(omega, float), z, euler_to_matrix(*e)), 0)
 
 
 def nested(msg):
@@ -61,10 +65,11 @@ def nested(msg):
     return from_cdr(to_cdr(msg), msg.__msgtype__)
 
 
-def aircraft_state(position, euler, velocity=(0.0, 0.0, 0.0)) -> AircraftState:
+def aircraft_state(position, euler, velocity=(0.0, 0.0, 0.0)) -> Any:
+    """The AircraftState message of an airborne aircraft at ``position`` with ``euler`` (rad)."""
     z = np.zeros(3)
-    return AircraftState(0.0, "airborne", z, z, z, np.array(position, float), np.array(velocity, float),
-                         np.array(euler, float), z, 0.0, 0.0, 0.0, 0.0, 1.0, math.nan, 20.0, False)
+    return aircraft_to_msg(AircraftState(0.0, "airborne", z, z, z, np.array(position, float), np.array(velocity, float),
+                                         np.array(euler, float), z, 0.0, 0.0, 0.0, 0.0, 1.0, math.nan, 20.0, False), 0)
 
 
 def test_a_known_pose_maps_to_the_published_transform_rep103() -> None:
@@ -73,7 +78,8 @@ def test_a_known_pose_maps_to_the_published_transform_rep103() -> None:
     th, ph = math.radians(10.0), math.radians(3.0)
     c = carrier_state((100.0, 5.0, -2.0), (ph, th, 0.0))
     a = aircraft_state((50.0, 0.0, -30.0), (0.0, 0.0, 0.0))
-    tf = {t.child_frame_id: t for t in nested(S.poses(0, c, a)).transforms + nested(S.static_transforms(0)).transforms}
+    both = nested(S.poses(0, S.carrier_pose(c), S.aircraft_pose(a))).transforms + nested(S.static_transforms(0)).transforms
+    tf = {t.child_frame_id: t for t in both}
     assert {k: t.header.frame_id for k, t in tf.items()} == S.PARENT
     deck = tf[S.CARRIER].transform
     assert (deck.translation.x, deck.translation.y, deck.translation.z) == (100.0, 5.0, -2.0)
@@ -94,12 +100,27 @@ def test_a_known_pose_maps_to_the_published_transform_rep103() -> None:
 def test_odometry_twist_is_in_the_child_frame() -> None:
     """Yawed 90 deg (bow east) and moving north at 10 m/s: in S that is 10 m/s to port (-y_S)."""
     c = carrier_state((0.0, 0.0, 0.0), (0.0, 0.0, math.pi / 2), velocity=(10.0, 0.0, 0.0), omega=(0.0, 0.01, 0.0))
-    m = nested(S.carrier_odometry(5, c))
+    m = nested(S.odometry(5, S.CARRIER, S.carrier_pose(c)))
     assert (m.header.frame_id, m.child_frame_id) == (S.WORLD_NED, S.CARRIER)
     lin = m.twist.twist.linear
     np.testing.assert_allclose((lin.x, lin.y, lin.z), (0.0, -10.0, 0.0), atol=1e-12)
     assert m.twist.twist.angular.y == 0.01
     np.testing.assert_allclose(rotate(m.pose.pose.orientation, (1, 0, 0)), (0, 1, 0), atol=1e-12)
+
+
+def test_the_quaternion_of_the_euler_angles_is_the_models_rotation() -> None:
+    """``euler_quaternion`` against the models' own rotation (``euler_to_matrix``, then Shepperd's
+    ``matrix_to_quat``, both independent of it), and ``to_frame`` against ``R^T v``, over random
+    attitudes, gimbal lock's neighbourhood included. Tolerance: a few float64 roundings."""
+    rng = np.random.default_rng(7)
+    angles = np.vstack([rng.uniform(-np.pi, np.pi, (400, 3)), [[0.3, np.pi / 2 - 1e-9, -2.0], [0.0, 0.0, np.pi]]])
+    for phi, theta, psi in angles:
+        x, y, z, w = S.euler_quaternion(phi, theta, psi)
+        R = euler_to_matrix(phi, theta, psi)
+        assert w >= 0.0 and abs(x * x + y * y + z * z + w * w - 1.0) < 1e-15
+        np.testing.assert_allclose((w, x, y, z), matrix_to_quat(R), atol=1e-15)
+        v = rng.normal(size=3) * 30.0
+        np.testing.assert_allclose(S.to_frame((x, y, z, w), v), R.T @ v, atol=1e-13)
 
 
 def test_the_ramp_markers_follow_the_deck_model(calm) -> None:

@@ -9,6 +9,7 @@ decode them without message objects, and the analysis reads a bag's messages the
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -102,12 +103,12 @@ def carrier_to_msg(c: CarrierState, step: int) -> Any:
                             *c.omega_S.tolist(), *c.omega_dot_S.tolist(), "", ""))
 
 
+_DECK_EULER = _span(DeckState, "euler_x", "euler_z")
+
+
 def carrier_from_msg(m: Any, t: float) -> CarrierState:
     v = np.array(m[_DECK])  # position, velocity, acceleration, orientation (x y z w), euler, rate, omega, omega dot
-    e = v[13:16]
-    return CarrierState(t=t, position_I=v[0:3], velocity_I=v[3:6], acceleration_I=v[6:9], euler=e,
-                        euler_rate=v[16:19], omega_S=v[19:22], omega_dot_S=v[22:25],
-                        R_IS=euler_to_matrix(e[0], e[1], e[2]))
+    return CarrierState(t, v[0:3], v[3:6], v[6:9], v[13:16], v[16:19], v[19:22], v[22:25], euler_to_matrix(*m[_DECK_EULER]))
 
 
 # -- wind -------------------------------------------------------------------------------------------
@@ -118,10 +119,17 @@ _NO_WIND = (0.0, 0.0, 0.0)
 
 
 def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierState) -> Any:
-    rel = carrier.velocity_I - w.total_I  # deck motion through the air
-    parts = [x for name in WIND_FIELDS for x in (w.components_I[name].tolist() if name in w.components_I else _NO_WIND)]
-    return Wind._make((*stamp(w.t), "world", step, *point_I.tolist(), *w.total_I.tolist(),
-                       *(carrier.R_SI @ w.total_I).tolist(), *parts, float(np.linalg.norm(rel)), "", ""))
+    """The wind message; its deck-frame total (``R_SI total``) and the speed of the air over the deck
+    (``|v_carrier - total|``) are computed here, in plain floats (numpy's per-call cost is most of
+    such a small product's)."""
+    tx, ty, tz = total = w.total_I.tolist()
+    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = carrier.R_IS.tolist()
+    vx, vy, vz = carrier.velocity_I.tolist()
+    comps = w.components_I
+    parts = [x for name in WIND_FIELDS for x in (comps[name].tolist() if name in comps else _NO_WIND)]
+    return Wind._make((*stamp(w.t), "world", step, *point_I.tolist(), *total,
+                       a0 * tx + b0 * ty + c0 * tz, a1 * tx + b1 * ty + c1 * tz, a2 * tx + b2 * ty + c2 * tz, *parts,
+                       math.sqrt((vx - tx) ** 2 + (vy - ty) ** 2 + (vz - tz) ** 2), "", ""))
 
 
 def wind_from_msg(m: Any, t: float) -> WindSample:
@@ -143,13 +151,14 @@ def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> Any:
         float(a.height_above_deck), float(a.height_above_sea), bool(a.ready), event_count, "", ""))
 
 
+_AIRCRAFT_SCALARS = _span(AircraftStateMsg, "airspeed", "ready")  # airspeed .. ready, the record's order
+assert AircraftStateMsg._fields[_AIRCRAFT_SCALARS] == AircraftState._fields[9:]
+
+
 def aircraft_from_msg(m: Any, t: float) -> AircraftState:
     v = np.array(m[_AIRCRAFT])
-    return AircraftState(t=t, phase=_name(PHASES, m[_AIRCRAFT_PHASE], "AircraftState.phase"), position_S=v[0:3],
-                         velocity_S=v[3:6], euler_S=v[6:9], position_I=v[9:12], velocity_I=v[12:15],
-                         euler_I=v[15:18], omega_B=v[18:21], airspeed=m.airspeed, alpha=m.alpha, beta=m.beta,
-                         flight_path=m.flight_path, load_factor=m.load_factor,
-                         height_above_deck=m.height_above_deck, height_above_sea=m.height_above_sea, ready=m.ready)
+    return AircraftState(t, _name(PHASES, m[_AIRCRAFT_PHASE], "AircraftState.phase"), v[0:3], v[3:6], v[6:9],
+                         v[9:12], v[12:15], v[15:18], v[18:21], *m[_AIRCRAFT_SCALARS])
 
 
 def gear_to_msg(g: GearState, step: int) -> Any:

@@ -32,7 +32,6 @@ from typing import Any
 from skijump.errors import ConfigError
 from skijump.models.states import EVENT_KINDS
 from skijump.nodes import topics
-from skijump.nodes.convert import aircraft_from_msg, carrier_from_msg
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.nodes.standard_msgs import SceneStream
@@ -184,9 +183,7 @@ class RecorderNode(LockstepNode):
                     self._cdr.pop(id(m), None)
             for m in got[:announced]:
                 write(s.topic, stamp_ns(m), m)
-        t = self.step_time(step)  # the records' time field; the standard messages are stamped t_k (ns)
-        carrier, aircraft = carrier_from_msg(inputs["carrier"], t), aircraft_from_msg(inputs["aircraft"], t)
-        for topic, msg in self.scene.messages(step, carrier, aircraft, final):
+        for topic, msg in self.scene.messages(step, inputs["carrier"], inputs["aircraft"], final):
             publish_derived(self.derived_pubs[topic], topic, write(topic, time_ns, msg))
         if final:
             self.on_close("done")

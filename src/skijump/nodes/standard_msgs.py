@@ -1,7 +1,8 @@
 """The run's state as standard ROS 2 messages: /tf, /tf_static, nav_msgs/Odometry, visualization markers.
 
-Pure functions of the step's records (``skijump.models.states``), so the recorder of a distributed
-run and the in-process runner derive the same messages from the same data (:class:`SceneStream`).
+Pure functions of the step's DeckState and AircraftState messages (the carrier's and the aircraft's
+inertial position, Euler angles, velocity and angular velocity), so the recorder of a distributed run
+and the in-process runner derive the same messages from the same data (:class:`SceneStream`).
 
 Frames (REP 103 / REP 105 names; ``docs/frames.md``)::
 
@@ -17,7 +18,8 @@ child's origin in the parent frame and the rotation taking child components to p
 (``R_IS`` for ``world_ned -> carrier_frd``), as tf2 defines it.
 
 The messages of every step (/tf and the odometries) are flat tuples (:mod:`skijump.record.codec`,
-built by position), the few others rosbags' classes; :func:`skijump.record.messages.to_cdr` encodes both.
+built by position) computed in plain floats (the orientation as the quaternion of the Euler angles),
+the few others rosbags' classes; :func:`skijump.record.messages.to_cdr` encodes both.
 
 Odometry (``/carrier/odom``, ``/aircraft/odom``): pose of the child frame in ``world_ned``, twist in
 the child frame (nav_msgs' convention): linear velocity ``R_SI v_I`` (``R_BI v_I``), angular velocity
@@ -32,14 +34,10 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import numpy as np
-
 from skijump.models.deck import Deck
-from skijump.models.frames import euler_to_matrix, matrix_to_quat
-from skijump.models.states import AircraftState, CarrierState
 from skijump.nodes import topics
 from skijump.params import Config, Number, Section, load_data_file
-from skijump.record.codec import flat_type
+from skijump.record.codec import field_index, flat_type
 from skijump.record.messages import default_message, message_type, point, time_msg, vector3
 from skijump.units import NS_PER_S
 
@@ -54,11 +52,11 @@ WORLD, WORLD_NED, CARRIER, BODY, BASE_LINK = "world", "world_ned", "carrier_frd"
 PARENT = {WORLD_NED: WORLD, CARRIER: WORLD_NED, BODY: WORLD_NED, BASE_LINK: BODY}
 """The frame tree: child -> parent."""
 
-# w, x, y, z of the fixed rotations: NED -> ENU (x <-> y, z -> -z: 180 deg about (1, 1, 0)/sqrt 2)
+# x, y, z, w of the fixed rotations: NED -> ENU (x <-> y, z -> -z: 180 deg about (1, 1, 0)/sqrt 2)
 # and FRD -> FLU (180 deg about x)
 _HALF = math.sqrt(0.5)
-NED_TO_ENU = (0.0, _HALF, _HALF, 0.0)
-FRD_TO_FLU = (0.0, 1.0, 0.0, 0.0)
+NED_TO_ENU = (_HALF, _HALF, 0.0, 0.0)
+FRD_TO_FLU = (1.0, 0.0, 0.0, 0.0)
 
 TRACE_PERIOD_S = 0.1  # sim time between trace messages and between trace points (display resolution)
 RAMP_SEGMENTS = 24  # ramp surface strips drawn between the entry and the lip (display resolution)
@@ -78,49 +76,84 @@ def scene_sizes(scenario: Config) -> tuple[float, float, float]:
     return float(carrier["deck_width_m"]), float(aircraft["length_m"]), float(scenario.aircraft.span_m)
 
 
-def _xyzw(q: Any) -> tuple[float, float, float, float]:
-    """A quaternion (w, x, y, z) in a message's order of fields (x, y, z, w)."""
-    return float(q[1]), float(q[2]), float(q[3]), float(q[0])
-
-
-def transform(t_ns: int, parent: str, child: str, origin: Any, q_wxyz: Any) -> Any:
-    """``parent -> child``: the child's origin in the parent (m), the rotation (w, x, y, z) taking
-    child components to parent components."""
-    return TransformStamped(*divmod(t_ns, NS_PER_S), parent, child, float(origin[0]), float(origin[1]), float(origin[2]),
-                            *_xyzw(q_wxyz))
-
-
 def static_transforms(t_ns: int) -> Any:
     """/tf_static: ``world -> world_ned`` (NED to ENU) and ``base_link_frd -> base_link`` (FRD to FLU)."""
     return TFMessage((transform(t_ns, WORLD, WORLD_NED, (0.0, 0.0, 0.0), NED_TO_ENU),
                       transform(t_ns, BODY, BASE_LINK, (0.0, 0.0, 0.0), FRD_TO_FLU)))
 
 
-def _R(euler: Any) -> np.ndarray:
-    return euler_to_matrix(float(euler[0]), float(euler[1]), float(euler[2]))
+# the inertial motion of S and of B in the step's DeckState and AircraftState messages (flat tuples),
+# by position: position in I (m), z-y-x Euler angles relative to I (rad), velocity in I (m/s),
+# angular velocity in the frame itself (rad/s)
+def _motion_fields(msgtype: str, position: str, euler: str, velocity: str, omega: str) -> tuple[slice, ...]:
+    return tuple(slice(field_index(msgtype, f + "_x"), field_index(msgtype, f + "_z") + 1)
+                 for f in (position, euler, velocity, omega))
 
 
-def poses(t_ns: int, carrier: CarrierState, aircraft: AircraftState) -> Any:
+_DECK = _motion_fields("skijump_interfaces/msg/DeckState", "position", "euler", "velocity", "angular_velocity")
+_BODY = _motion_fields("skijump_interfaces/msg/AircraftState", "position_inertial", "euler_inertial",
+                       "velocity_inertial", "angular_velocity")
+
+
+def euler_quaternion(phi: float, theta: float, psi: float) -> tuple[float, float, float, float]:
+    """(x, y, z, w), w >= 0, of the rotation ``Rz(psi) Ry(theta) Rx(phi)`` (z-y-x Euler angles, rad):
+    the product of the three half-angle quaternions, in plain floats (a step's standard messages
+    need two; numpy's per-call cost is most of a small rotation's)."""
+    cf, sf = math.cos(0.5 * phi), math.sin(0.5 * phi)
+    ct, st = math.cos(0.5 * theta), math.sin(0.5 * theta)
+    cp, sp = math.cos(0.5 * psi), math.sin(0.5 * psi)
+    q = (sf * ct * cp - cf * st * sp, cf * st * cp + sf * ct * sp, cf * ct * sp - sf * st * cp, cf * ct * cp + sf * st * sp)
+    return q if q[3] >= 0.0 else (-q[0], -q[1], -q[2], -q[3])
+
+
+def to_frame(q: tuple[float, float, float, float], v: Any) -> tuple[float, float, float]:
+    """``R^T v``: the components in the rotated frame of a vector ``v`` given in the reference frame,
+    for the rotation ``R`` of the unit quaternion ``q`` (x, y, z, w) (``v - 2w (u x v) + 2 u x (u x v)``)."""
+    x, y, z, w = q
+    vx, vy, vz = v
+    cx, cy, cz = y * vz - z * vy, z * vx - x * vz, x * vy - y * vx  # u x v
+    dx, dy, dz = y * cz - z * cy, z * cx - x * cz, x * cy - y * cx  # u x (u x v)
+    return vx - 2.0 * w * cx + 2.0 * dx, vy - 2.0 * w * cy + 2.0 * dy, vz - 2.0 * w * cz + 2.0 * dz
+
+
+class Pose:
+    """A frame's inertial pose and velocities, read from a step's message (``fields``: :data:`_DECK`
+    or :data:`_BODY`)."""
+
+    __slots__ = ("omega", "position", "q", "velocity")
+
+    def __init__(self, msg: Any, fields: tuple[slice, ...]) -> None:
+        pos, euler, vel, omega = fields
+        self.position, self.velocity, self.omega = msg[pos], msg[vel], msg[omega]
+        self.q = euler_quaternion(*msg[euler])
+
+
+def transform(t_ns: int, parent: str, child: str, origin: Any, q_xyzw: Any) -> Any:
+    """``parent -> child``: the child's origin in the parent (m), the rotation (x, y, z, w) taking
+    child components to parent components."""
+    return TransformStamped(*divmod(t_ns, NS_PER_S), parent, child, *origin, *q_xyzw)
+
+
+def poses(t_ns: int, carrier: Pose, aircraft: Pose) -> Any:
     """/tf: the inertial poses of S (``world_ned -> carrier_frd``) and B (``world_ned -> base_link_frd``)."""
-    return TFMessage((transform(t_ns, WORLD_NED, CARRIER, carrier.position_I, matrix_to_quat(_R(carrier.euler))),
-                      transform(t_ns, WORLD_NED, BODY, aircraft.position_I, matrix_to_quat(_R(aircraft.euler_I)))))
+    return TFMessage((transform(t_ns, WORLD_NED, CARRIER, carrier.position, carrier.q),
+                      transform(t_ns, WORLD_NED, BODY, aircraft.position, aircraft.q)))
 
 
-def odometry(t_ns: int, child: str, position_I: Any, euler: Any, velocity_I: Any, omega: Any) -> Any:
-    """Pose of ``child`` in ``world_ned``; twist in ``child`` (linear ``R^T v_I``, angular ``omega``)."""
-    R = _R(euler)
-    linear = R.T @ np.asarray(velocity_I, dtype=float)
-    return Odometry(*divmod(t_ns, NS_PER_S), WORLD_NED, child, *np.asarray(position_I, dtype=float)[:3].tolist(),
-                    *_xyzw(matrix_to_quat(R)), NO_COVARIANCE, *linear.tolist(),
-                    *np.asarray(omega, dtype=float)[:3].tolist(), NO_COVARIANCE)
+def odometry(t_ns: int, child: str, pose: Pose) -> Any:
+    """Pose of ``child`` in ``world_ned``; twist in ``child`` (linear ``R^T v_I``, angular the frame's own)."""
+    return Odometry(*divmod(t_ns, NS_PER_S), WORLD_NED, child, *pose.position, *pose.q, NO_COVARIANCE,
+                    *to_frame(pose.q, pose.velocity), *pose.omega, NO_COVARIANCE)
 
 
-def carrier_odometry(t_ns: int, c: CarrierState) -> Any:
-    return odometry(t_ns, CARRIER, c.position_I, c.euler, c.velocity_I, c.omega_S)
+def carrier_pose(deck_state: Any) -> Pose:
+    """The pose of S (``carrier_frd``) in a DeckState message."""
+    return Pose(deck_state, _DECK)
 
 
-def aircraft_odometry(t_ns: int, a: AircraftState) -> Any:
-    return odometry(t_ns, BODY, a.position_I, a.euler_I, a.velocity_I, a.omega_B)
+def aircraft_pose(aircraft_state: Any) -> Pose:
+    """The pose of B (``base_link_frd``) in an AircraftState message."""
+    return Pose(aircraft_state, _BODY)
 
 
 # -- markers -----------------------------------------------------------------------------------------
@@ -200,14 +233,17 @@ class SceneStream:
         self.dt_ns = dt_ns
         self.trace: list[Any] = []  # built once each: a run's trace messages repeat every earlier point
 
-    def messages(self, step: int, carrier: CarrierState, aircraft: AircraftState, final: bool) -> list[tuple[str, Any]]:
+    def messages(self, step: int, deck_state: Any, aircraft_state: Any, final: bool) -> list[tuple[str, Any]]:
+        """The standard messages of step ``step`` from its DeckState and AircraftState messages
+        (flat tuples: :mod:`skijump.record.codec`)."""
         t_ns = step * self.dt_ns
         out: list[tuple[str, Any]] = []
         if step == 0:
             out += [(topics.TF_STATIC, static_transforms(t_ns)), (topics.SCENE, scene_markers(t_ns, self.deck, *self.sizes))]
-        out += [(topics.TF, poses(t_ns, carrier, aircraft)), (topics.CARRIER_ODOM, carrier_odometry(t_ns, carrier)),
-                (topics.AIRCRAFT_ODOM, aircraft_odometry(t_ns, aircraft))]
+        carrier, aircraft = carrier_pose(deck_state), aircraft_pose(aircraft_state)
+        out += [(topics.TF, poses(t_ns, carrier, aircraft)), (topics.CARRIER_ODOM, odometry(t_ns, CARRIER, carrier)),
+                (topics.AIRCRAFT_ODOM, odometry(t_ns, BODY, aircraft))]
         if step % self.trace_steps == 0 or final:
-            self.trace.append(point(aircraft.position_I))
+            self.trace.append(point(aircraft.position))
             out.append((topics.TRACE, trace_marker(t_ns, self.trace)))
         return out

@@ -38,9 +38,11 @@ def step_messages(out: StepOutputs, dt_ns: int, dt_s: float, final: bool, scene:
     t_ns = k * dt_ns
     data = out._asdict()
     msgs: list[tuple[str, int, object]] = [(topic, t_ns, m) for topic, m in clock_messages(k, t_ns, dt_s, final)]
+    streams = {stream.name: stream_messages(stream, data[stream.name], k, data) for stream in STREAMS}
     for stream in STREAMS:
-        msgs += [(stream.topic, stamp_ns(m), m) for m in stream_messages(stream, data[stream.name], k, data)]
-    return msgs + [(topic, t_ns, m) for topic, m in scene.messages(k, out.carrier, out.aircraft, final)]
+        msgs += [(stream.topic, stamp_ns(m), m) for m in streams[stream.name]]
+    derived = scene.messages(k, streams["carrier"][0], streams["aircraft"][0], final)
+    return msgs + [(topic, t_ns, m) for topic, m in derived]
 
 
 def run_in_process(scenario: Config, bag_path: Path, storage: str = "mcap", live: LiveView | None = None) -> RunResult:
