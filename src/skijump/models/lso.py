@@ -159,8 +159,7 @@ class Lso:
         self.t_exit = math.nan
         self.realized = (math.nan, math.nan, math.nan)
         self.pred = (math.nan, math.nan, math.nan, math.nan)
-        self.window_pitch = np.empty(0)
-        self.window_error = np.empty(0)  # prediction-error std over the exit window, rad
+        self._exit_window: tuple[float, np.ndarray, np.ndarray] = (math.nan, np.empty(0), np.empty(0))  # (_predict)
         self.stats = (math.nan, math.nan)  # (mean pitch, significant amplitude) at the last decision
         self.window = (math.nan, math.nan)  # the forecast launch window (opens in, open for), s
         self.k_forecast = -1  # the deck sample count at the last forecast
@@ -188,8 +187,9 @@ class Lso:
         return pp[:n], hh[:n], err[:n]
 
     def _predict(self, t: float, t_run: float) -> tuple[float, float, float, float]:
-        """(exit time, pitch, pitch rate, heave rate) predicted at t + t_run; keeps the predicted
-        pitch over the exit window t + t_run +- exit_time_tolerance_s (``self.window_pitch``)."""
+        """(exit time, pitch, pitch rate, heave rate) predicted at t + t_run; keeps what
+        :meth:`exit_window` needs for the predicted pitch over the exit window t + t_run +-
+        exit_time_tolerance_s (computed only when a policy asks for it)."""
         t_last = (self.k_next - 1) * self.ts
         tol = self.cfg.exit_time_tolerance_s
         n = max(3, math.ceil((t + t_run + tol - t_last) / self.ts) + 3)
@@ -197,18 +197,23 @@ class Lso:
         tau = (t + t_run - t_last) / self.ts  # in samples after the last one (index 0 <-> tau 1)
         i = min(max(int(tau) - 1, 1), n - 3)
         f = tau - 1 - i
-        pitch = pp[i] + f * (pp[i + 1] - pp[i])
+        # samples i - 1 .. i + 2 as floats (the same arithmetic as on the arrays' elements)
+        p, h = pp[i - 1:i + 3].tolist(), hh[i - 1:i + 3].tolist()
+        pitch = p[1] + f * (p[2] - p[1])
 
         def rate_at(x):  # central differences at samples i and i + 1, interpolated to tau
-            r0, r1 = (x[i + 1] - x[i - 1]) / (2 * self.ts), (x[i + 2] - x[i]) / (2 * self.ts)
+            r0, r1 = (x[2] - x[0]) / (2 * self.ts), (x[3] - x[1]) / (2 * self.ts)
             return r0 + f * (r1 - r0)
 
-        rate, hrate = rate_at(pp), rate_at(hh)
-        # the exit window in the predicted series (index j <-> time t_last + (j + 1) ts)
-        at, index = (tau + self._window_offsets) - 1.0, np.arange(n)
-        self.window_pitch = np.interp(at, index, pp)
-        self.window_error = np.interp(at, index, err)
-        return t + t_run, float(pitch), float(rate), float(hrate)
+        self._exit_window = (tau, pp, err)
+        return t + t_run, pitch, rate_at(p), rate_at(h)
+
+    def exit_window(self) -> tuple[np.ndarray, np.ndarray]:
+        """(pitch, pitch prediction-error std), rad, predicted over the exit window of the last
+        prediction, interpolated in the predicted series (index j <-> time t_last + (j + 1) ts)."""
+        tau, pp, err = self._exit_window
+        at, index = (tau + self._window_offsets) - 1.0, np.arange(len(pp))
+        return np.interp(at, index, pp), np.interp(at, index, err)
 
     def step(self, t: float, carrier: CarrierState, ac: AircraftState) -> tuple[LaunchCommand, LsoStatus]:
         c = self.cfg
@@ -246,15 +251,9 @@ class Lso:
         else:
             go, reason = True, "launched"
             self.window = (math.nan, math.nan)
-        tx, pp, pr, ph = self.pred
-        status = LsoStatus(t=t, go=go, reason=reason, predicted_exit_time=tx, predicted_deck_pitch=pp,
-                           predicted_deck_pitch_rate=pr, predicted_heave_rate=ph, deck_pitch=pitch,
-                           deck_roll=roll, wind_over_deck=wod, realized_exit_time=self.t_exit,
-                           realized_deck_pitch=self.realized[0], realized_deck_pitch_rate=self.realized[1],
-                           realized_heave_rate=self.realized[2], deck_pitch_mean=self.stats[0],
-                           deck_pitch_significant=self.stats[1], window_opens_in_s=self.window[0],
-                           window_open_for_s=self.window[1])
-        return LaunchCommand(t=t, action=action, source="automatic", reason=reason), status
+        # positional, in LsoStatus's field order
+        status = LsoStatus(t, go, reason, *self.pred, pitch, roll, wod, self.t_exit, *self.realized, *self.stats, *self.window)
+        return LaunchCommand(t, action, "automatic", reason), status
 
     def forecast(self, t: float, t_run: float) -> tuple[float, float]:
         """(s from t until the policy's window opens for a release, s it stays open) within the next
@@ -312,7 +311,8 @@ class Lso:
         _, pp, pr, ph = self.pred
         mean, a_sig = self.stats
         m = c.pitch_margin * a_sig
-        win, err = self.window_pitch, c.prediction_confidence * self.window_error
+        win, std = self.exit_window()
+        err = c.prediction_confidence * std
         if c.policy == "bow_up":
             ok = bool(np.all(win - err >= mean + m))
             return ok, "predicted bow up at exit" if ok else "waiting for bow up at exit"
