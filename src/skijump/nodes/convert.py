@@ -132,10 +132,13 @@ def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierS
                        math.sqrt((vx - tx) ** 2 + (vy - ty) ** 2 + (vz - tz) ** 2), "", ""))
 
 
+_WIND = slice(_WIND_TOTAL.start, _WIND_PARTS.stop)  # total, total in S, the components: one array
+_PARTS_AT = _WIND_PARTS.start - _WIND_TOTAL.start
+
+
 def wind_from_msg(m: Any, t: float) -> WindSample:
-    parts = np.array(m[_WIND_PARTS])
-    return WindSample(t=t, total_I=np.array(m[_WIND_TOTAL]),
-                      components_I={n: parts[3 * i:3 * i + 3] for i, n in enumerate(WIND_FIELDS)})
+    v = np.array(m[_WIND])
+    return WindSample(t, v[0:3], {n: v[_PARTS_AT + 3 * i:_PARTS_AT + 3 * i + 3] for i, n in enumerate(WIND_FIELDS)})
 
 
 # -- aircraft and gear --------------------------------------------------------------------------------
@@ -162,10 +165,7 @@ def aircraft_from_msg(m: Any, t: float) -> AircraftState:
 
 
 def gear_to_msg(g: GearState, step: int) -> Any:
-    legs = tuple(GearLegMsg(L.name, float(L.stroke), float(L.stroke_rate), float(L.tyre_deflection),
-                            float(L.normal_force), float(L.friction_force), float(L.strut_force), bool(L.contact))
-                 for L in g.legs)
-    return GearStateMsg._make((*stamp(g.t), "body", step, legs, "", ""))
+    return GearStateMsg._make((*stamp(g.t), "body", step, tuple(map(GearLegMsg._make, g.legs)), "", ""))
 
 
 def gear_from_msg(m: Any, t: float) -> GearState:

@@ -148,6 +148,7 @@ class LockstepNode(Completion, Node):
         for name in self.stage.inputs:
             self.add_input(name, STREAM[name].msgtype, STREAM[name].topic, bundled=in_bundles(name, recorder=False))
         self._outputs = {s.name: self.create_output(s.topic, s.msgtype) for s in self.stage.outputs}
+        self._publish_order = [(s, self._outputs[s.name]) for s in sorted(self.stage.outputs, key=lambda s: not s.many)]
         return self.stage
 
     def create_output(self, topic: str, msgtype: str) -> RecordedPublisher:
@@ -173,9 +174,9 @@ class LockstepNode(Completion, Node):
         number arrives."""
         outs = self.stage.outputs
         data = {**data, **dict(zip((s.name for s in outs), values if len(outs) > 1 else (values,), strict=True))}
-        for s in sorted(outs, key=lambda s: not s.many):
+        for s, pub in self._publish_order:
             for m in stream_messages(s, data[s.name], step, data):
-                self._outputs[s.name].publish(m)
+                pub.publish(m)
 
     def add_input(self, name: str, msgtype: str, topic: str, lag: int = 0, on_final: bool = False,
                   bundled: bool = False) -> None:
