@@ -30,7 +30,7 @@ from skijump.models.states import (
     PilotInput,
     WindSample,
 )
-from skijump.record.codec import field_index, flat_type
+from skijump.record.codec import field_index, field_span, flat_type
 from skijump.record.messages import msgtype_of
 from skijump.record.steptable import Stream
 from skijump.units import NS_PER_S
@@ -83,8 +83,7 @@ def stamp(t: float) -> tuple[int, int]:
 
 def _span(cls: Any, first: str, last: str) -> slice:
     """The positions of a message's fields ``first`` to ``last``, both included."""
-    msgtype = cls.__msgtype__
-    return slice(field_index(msgtype, first), field_index(msgtype, last) + 1)
+    return field_span(cls.__msgtype__, first, last)
 
 
 def _quat(R: np.ndarray) -> list[float]:
@@ -94,7 +93,7 @@ def _quat(R: np.ndarray) -> list[float]:
 
 
 # -- carrier ----------------------------------------------------------------------------------------
-_DECK = _span(DeckState, "position_x", "angular_acceleration_z")  # the 22 floats of the motion
+_DECK = _span(DeckState, "position_x", "angular_acceleration_z")  # the 25 floats of the motion
 
 
 def carrier_to_msg(c: CarrierState, step: int) -> Any:

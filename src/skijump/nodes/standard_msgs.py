@@ -37,7 +37,7 @@ from typing import Any
 from skijump.models.deck import Deck
 from skijump.nodes import topics
 from skijump.params import Config, Number, Section, load_data_file
-from skijump.record.codec import field_index, flat_type
+from skijump.record.codec import field_span, flat_type
 from skijump.record.messages import default_message, message_type, point, time_msg, vector3
 from skijump.units import NS_PER_S
 
@@ -86,8 +86,7 @@ def static_transforms(t_ns: int) -> Any:
 # by position: position in I (m), z-y-x Euler angles relative to I (rad), velocity in I (m/s),
 # angular velocity in the frame itself (rad/s)
 def _motion_fields(msgtype: str, position: str, euler: str, velocity: str, omega: str) -> tuple[slice, ...]:
-    return tuple(slice(field_index(msgtype, f + "_x"), field_index(msgtype, f + "_z") + 1)
-                 for f in (position, euler, velocity, omega))
+    return tuple(field_span(msgtype, f + "_x", f + "_z") for f in (position, euler, velocity, omega))
 
 
 _DECK = _motion_fields("skijump_interfaces/msg/DeckState", "position", "euler", "velocity", "angular_velocity")

@@ -157,6 +157,11 @@ def field_index(msgtype: str, field: str) -> int:
     return layout(msgtype).fields.index(field)
 
 
+def field_span(msgtype: str, first: str, last: str) -> slice:
+    """The positions of the flat fields ``first`` to ``last`` of ``msgtype``, both included."""
+    return slice(field_index(msgtype, first), field_index(msgtype, last) + 1)
+
+
 def default(msgtype: str) -> Any:
     """The flat tuple of ``msgtype`` with every field zero, false, "" or empty."""
     lay = layout(msgtype)
