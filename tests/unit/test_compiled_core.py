@@ -94,3 +94,49 @@ def test_wind_total_is_the_sum_of_its_components_in_order():
     total = comps[0] + comps[1] + comps[2] + comps[3] + comps[4] + comps[5]
     assert total.tobytes() == np.asarray(wind.total_I).tobytes()
     assert np.abs(total).max() > 0.0
+
+
+# Run in a fresh interpreter for one stepper kind (argv[1]), with the first steps' records of the
+# default scenario on stdin: prints the kernels whose compiled code the steps loaded after the
+# stepper's construction.
+_FIRST_STEPS_CHILD = """
+import pickle, sys
+from pathlib import Path
+from skijump.compiled import is_compiled
+from skijump.record.steptable import stage
+from skijump.sim.scenario import load_scenario
+from skijump.sim.steppers import STEPPERS
+
+def loaded():
+    return {(m.__name__, k): len(v.overloads) for m in list(sys.modules.values()) if m and m.__name__.startswith("skijump")
+            for k, v in list(vars(m).items()) if is_compiled(v)}
+
+kind, steps = sys.argv[1], pickle.load(sys.stdin.buffer)
+stepper = STEPPERS[kind](load_scenario(Path(sys.argv[2])))
+before = loaded()
+for data in steps:
+    stepper.step(data["t"], *(data[n] for n in stage(kind).inputs))
+print(sorted(f"{m}.{k}" for (m, k), n in loaded().items() if n > before.get((m, k), 0)))
+"""
+
+
+def test_a_stepper_loads_the_compiled_code_of_its_steps_when_it_is_built():
+    # A node builds its stepper before it registers, and the clock's wall time runs from tick 0:
+    # a kernel first loaded at a node's first step (numba loads cached code on the first call:
+    # 0.17 s for the carrier's motion) holds the run up then. In a fresh interpreter, each
+    # stepper's first steps after its construction load no compiled code.
+    import pickle
+    import subprocess
+    import sys
+
+    from skijump.sim.runner import run
+    from skijump.sim.steppers import STEPPERS
+
+    path = ROOT / "scenarios" / "paper_sea_state_4.yaml"
+    outs: list = []
+    run(load_scenario(path, [("sim.end_time_s", 0.05)]), observer=lambda k, o: outs.append(o._asdict()))
+    for kind in STEPPERS:
+        proc = subprocess.run([sys.executable, "-c", _FIRST_STEPS_CHILD, kind, str(path)], input=pickle.dumps(outs[:3]),
+                              capture_output=True, check=False)
+        assert proc.returncode == 0, proc.stderr.decode()[-2000:]
+        assert proc.stdout.decode().strip() == "[]", (kind, proc.stdout.decode())

@@ -127,7 +127,7 @@ def test_the_ramp_markers_follow_the_deck_model(calm) -> None:
     """The ramp surface's lip stands L tan(theta_e / 2) above the flat deck (circular arc of
     horizontal length L tangent to the deck: R (1 - cos theta) with R = L / sin theta)."""
     deck = Deck.from_config(calm.deck)
-    markers = {m.ns: m for m in S.scene_markers(0, deck, *S.scene_sizes(calm)).markers}
+    markers = {m.ns: m for m in nested(S.scene_markers(0, deck, *S.scene_sizes(calm))).markers}
     ramp = markers["ramp"]
     assert ramp.header.frame_id == S.CARRIER and len(ramp.points) % 3 == 0
     heights = [deck.flat_z - p.z for p in ramp.points]

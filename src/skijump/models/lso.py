@@ -102,6 +102,7 @@ class ARPredictor:
         self.a = np.zeros(order)
         self.mean = 0.0
         self.sigma_e = 0.0  # standard deviation of the one-step residuals of the fit
+        ar_iterate(self.a, 0.0, self.a, 1)  # loads the compiled recursion now, not at the first prediction (~5 ms)
 
     def fit(self, x) -> None:
         x = np.asarray(x, dtype=float)

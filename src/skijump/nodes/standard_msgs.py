@@ -37,16 +37,16 @@ from typing import Any
 from skijump.models.deck import Deck
 from skijump.nodes import topics
 from skijump.params import Config, Number, Section, load_data_file
-from skijump.record.codec import field_span, flat_type
-from skijump.record.messages import default_message, message_type, point, time_msg, vector3
+from skijump.record.codec import default, field_span, flat_type
+from skijump.record.messages import message_type
 from skijump.units import NS_PER_S
 
-Header, Point = message_type("std_msgs/msg/Header"), message_type("geometry_msgs/msg/Point")
 TransformStamped, TFMessage = flat_type("geometry_msgs/msg/TransformStamped"), flat_type("tf2_msgs/msg/TFMessage")
 Odometry = flat_type("nav_msgs/msg/Odometry")
 NO_COVARIANCE = (0.0,) * 36  # an odometry's covariances: the simulation's state is exact
-ColorRGBA, Marker = message_type("std_msgs/msg/ColorRGBA"), message_type("visualization_msgs/msg/Marker")
-MarkerArray = message_type("visualization_msgs/msg/MarkerArray")
+Point, MarkerArray = flat_type("geometry_msgs/msg/Point"), flat_type("visualization_msgs/msg/MarkerArray")
+MARKER = message_type("visualization_msgs/msg/Marker")  # its constants (ADD, LINE_STRIP, ...)
+_MARKER = default(MARKER.__msgtype__)  # a Marker's flat tuple, every field zero
 
 WORLD, WORLD_NED, CARRIER, BODY, BASE_LINK = "world", "world_ned", "carrier_frd", "base_link_frd", "base_link"
 PARENT = {WORLD_NED: WORLD, CARRIER: WORLD_NED, BODY: WORLD_NED, BASE_LINK: BODY}
@@ -156,16 +156,14 @@ def aircraft_pose(aircraft_state: Any) -> Pose:
 
 
 # -- markers -----------------------------------------------------------------------------------------
-def _marker(t_ns: int, frame: str, ns: str, kind: int, points: list[Any], rgba: tuple[float, float, float, float],
+def _marker(t_ns: int, frame: str, ns: str, kind: int, points: Any, rgba: tuple[float, float, float, float],
             width: float = 1.0) -> Any:
-    m = default_message(Marker.__msgtype__)
-    m.ns, m.id, m.type, m.action, m.frame_locked = ns, 0, kind, Marker.ADD, True
-    m.header = Header(stamp=time_msg(t_ns), frame_id=frame)
-    m.pose.orientation.w = 1.0
-    m.scale = vector3((width, width, width))
-    m.color = ColorRGBA(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3])
-    m.points = [p if isinstance(p, Point) else point(p) for p in points]
-    return m
+    """A Marker (flat tuple) of ``points`` (``Point`` tuples, or any (x, y, z) sequences)."""
+    r, g, b, a = rgba
+    return _MARKER._replace(header_stamp_sec=t_ns // NS_PER_S, header_stamp_nanosec=t_ns % NS_PER_S,
+                            header_frame_id=frame, ns=ns, type=kind, action=MARKER.ADD, pose_orientation_w=1.0,
+                            scale_x=width, scale_y=width, scale_z=width, color_r=r, color_g=g, color_b=b, color_a=a,
+                            frame_locked=True, points=tuple(p if type(p) is Point else Point._make(p) for p in points))
 
 
 def deck_profile(deck: Deck) -> list[tuple[float, float]]:
@@ -203,17 +201,17 @@ def scene_markers(t_ns: int, deck: Deck, deck_width: float, length: float, span:
     prof = deck_profile(deck)
     half = 0.5 * deck_width
     outline = [(x, -half, z) for x, z in prof] + [(x, half, z) for x, z in reversed(prof)] + [(prof[0][0], -half, prof[0][1])]
-    return MarkerArray(markers=[
-        _marker(t_ns, CARRIER, "deck", Marker.TRIANGLE_LIST, _band(prof[:2], half), (0.45, 0.47, 0.5, 1.0)),
-        _marker(t_ns, CARRIER, "ramp", Marker.TRIANGLE_LIST, _band(prof[1:], half), (0.75, 0.6, 0.3, 1.0)),
-        _marker(t_ns, CARRIER, "deck_outline", Marker.LINE_STRIP, outline, (1.0, 1.0, 1.0, 1.0), width=0.3),
-        _marker(t_ns, BODY, "aircraft", Marker.TRIANGLE_LIST, aircraft_outline(length, span), (0.2, 0.5, 0.9, 1.0)),
-    ])  # fmt: skip
+    return MarkerArray((
+        _marker(t_ns, CARRIER, "deck", MARKER.TRIANGLE_LIST, _band(prof[:2], half), (0.45, 0.47, 0.5, 1.0)),
+        _marker(t_ns, CARRIER, "ramp", MARKER.TRIANGLE_LIST, _band(prof[1:], half), (0.75, 0.6, 0.3, 1.0)),
+        _marker(t_ns, CARRIER, "deck_outline", MARKER.LINE_STRIP, outline, (1.0, 1.0, 1.0, 1.0), width=0.3),
+        _marker(t_ns, BODY, "aircraft", MARKER.TRIANGLE_LIST, aircraft_outline(length, span), (0.2, 0.5, 0.9, 1.0)),
+    ))  # fmt: skip
 
 
-def trace_marker(t_ns: int, points_I: list[Any]) -> Any:
-    """/scene/trace: the c.m.'s positions so far, in ``world_ned`` (``Point`` messages are taken as they are)."""
-    return MarkerArray(markers=[_marker(t_ns, WORLD_NED, "trace", Marker.LINE_STRIP, points_I, (1.0, 0.3, 0.2, 1.0), width=0.2)])
+def trace_marker(t_ns: int, points_I: Any) -> Any:
+    """/scene/trace: the c.m.'s positions so far (x, y, z each), in ``world_ned``."""
+    return MarkerArray((_marker(t_ns, WORLD_NED, "trace", MARKER.LINE_STRIP, points_I, (1.0, 0.3, 0.2, 1.0), width=0.2),))
 
 
 class SceneStream:
@@ -243,6 +241,6 @@ class SceneStream:
         out += [(topics.TF, poses(t_ns, carrier, aircraft)), (topics.CARRIER_ODOM, odometry(t_ns, CARRIER, carrier)),
                 (topics.AIRCRAFT_ODOM, odometry(t_ns, BODY, aircraft))]
         if step % self.trace_steps == 0 or final:
-            self.trace.append(point(aircraft.position))
+            self.trace.append(Point._make(aircraft.position))
             out.append((topics.TRACE, trace_marker(t_ns, self.trace)))
         return out

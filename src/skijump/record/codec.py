@@ -14,7 +14,8 @@ CDR, padding zeroed: ``tests/unit/test_codec.py`` checks it for every type of th
 :func:`decode` reads little- or big-endian CDR, ignoring the padding the transport may add at the
 end. Each type's encoding is a short list of steps compiled once from its definition: runs of
 primitives as one ``struct`` each (their alignment padding inside the run is fixed once the run's
-start is aligned), strings, sequences, written as Python source and compiled. That is what the
+start is aligned), strings, sequences (of a type that is one such run, a Point, as one struct
+for the whole sequence), written as Python source and compiled. That is what the
 nodes exchange on every data topic: about a third of the time of building rosbags' nested
 dataclasses and encoding or decoding them (``docs/performance.md``), which the figures and the
 tests still use.
@@ -28,6 +29,7 @@ import struct
 from collections import namedtuple
 from collections.abc import Callable
 from functools import cache
+from itertools import chain
 from typing import Any
 
 from skijump.errors import SkijumpError
@@ -67,6 +69,7 @@ class _Layout:
         self._close_run()
         if len(set(self.fields)) != len(self.fields):
             raise SkijumpError(f"{msgtype}: two fields flatten to the same name ({self.fields})")
+        self.packed = _packed(self.steps)
         self.cls: Any = namedtuple(msgtype.rsplit("/", 1)[-1], self.fields)  # type: ignore[misc]
         setattr(self.cls, "__msgtype__", msgtype)  # noqa: B010  as rosbags' classes (messages.msgtype_of)
         # compiled (Python source generated from the steps): for a message, and for an element of a sequence
@@ -141,6 +144,16 @@ class _Layout:
             run = run[i:]
 
 
+def _packed(steps: list[tuple[Any, ...]]) -> tuple[str, int, int] | None:
+    """(struct format, alignment, field count) of a type whose encoding is one run of primitives
+    with no padding after its last (a Point, a ColorRGBA): a sequence of it, once aligned, is that
+    run repeated, packed in one struct (a trace of 300 points: one call instead of 300)."""
+    if len(steps) != 1 or steps[0][0] != _RUN:
+        return None
+    _, fmt, align, n = steps[0]
+    return (fmt, align, n) if struct.calcsize("<" + fmt) % align == 0 else None
+
+
 @cache
 def layout(msgtype: str) -> _Layout:
     """The flat layout of ``msgtype`` (KeyError for a type the store does not hold)."""
@@ -180,7 +193,8 @@ class _Source:
 
     def __init__(self, args: str, order: str, top: bool) -> None:
         self.lines = [f"def f({args}):"]
-        self.names: dict[str, Any] = {"U": struct.Struct(order + "I"), "Z": _ZEROS, "struct": struct}
+        self.names: dict[str, Any] = {"U": struct.Struct(order + "I"), "Z": _ZEROS, "struct": struct,
+                                      "chain": chain.from_iterable}
         # the position while it is known here: a message's start (after the encapsulation header),
         # not an element's of a sequence
         self.pos: int | None = 4 if top else None
@@ -236,6 +250,11 @@ def _encoder_source(lay: _Layout, order: str, top: bool) -> _Source:
             continue
         if kind == _STR:
             string(f"m[{i}]")
+        elif kind == _SEQ_MSG and step[1].packed:
+            align(4)
+            fmt, n_align, _ = step[1].packed
+            src.add(f"out += U.pack(len(m[{i}]))", f"if m[{i}]:", f"    out += Z[-(len(out) - 4) % {n_align}]",
+                    f"    out += struct.pack({_repeated(src, order, fmt, f'len(m[{i}])')}, *chain(m[{i}]))")
         elif kind == _SEQ_MSG:
             align(4)
             src.add(f"out += U.pack(len(m[{i}]))", f"for e in m[{i}]:", f"    {src.name('E', step[1].element_encoder)}(e, out)")
@@ -259,6 +278,13 @@ def _encoder_source(lay: _Layout, order: str, top: bool) -> _Source:
         i += 1
     src.add("return None")
     return src
+
+
+def _repeated(src: _Source, order: str, fmt: str, count: str) -> str:
+    """An expression: the struct format of ``fmt`` repeated ``count`` (an expression) times."""
+    if fmt == fmt[0] * len(fmt):  # one kind of primitive: a count ("<300d" for 100 points)
+        return f"{src.name('F', order + '%d' + fmt[0])} % ({count} * {len(fmt)})"
+    return f"{src.name('F', order)} + {src.name('F', fmt)} * {count}"
 
 
 def _read_string(before: str, after: str = "", n: str = "n") -> list[str]:
@@ -317,6 +343,15 @@ def _decoder_source(lay: _Layout, order: str, top: bool) -> _Source:
         if kind == _STR:
             string(f"s{k}")
             parts.append(f"(s{k},)")
+        elif kind == _SEQ_MSG and step[1].packed:
+            count()
+            fmt, n_align, n_fields = step[1].packed
+            make = src.name("M", step[1].cls._make)
+            src.add("if n:", f"    pos += -(pos - 4) % {n_align}",
+                    f"    w = struct.unpack_from({_repeated(src, order, fmt, 'n')}, data, pos)",
+                    f"    pos += n * {struct.calcsize('<' + fmt)}", f"    v{k} = tuple(map({make}, zip(*[iter(w)] * {n_fields})))",
+                    "else:", f"    v{k} = ()")
+            parts.append(f"(v{k},)")
         elif kind == _SEQ_MSG:
             count()
             sub = src.name("D", step[1].element_decoders[order])

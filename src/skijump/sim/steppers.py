@@ -78,10 +78,14 @@ def build_carrier_motion(scenario) -> CarrierMotion:
 
 
 class CarrierStepper:
-    """Carrier motion: ``step(t) -> CarrierState`` (a pure function of t)."""
+    """Carrier motion: ``step(t) -> CarrierState`` (a pure function of t).
+
+    Construction evaluates the motion at t = 0 once, which loads its compiled code (0.17 s), so
+    that a node's first step after registering does not wait for it."""
 
     def __init__(self, scenario, world: World | None = None) -> None:
         self.motion = (world or World(scenario)).motion
+        self.motion.state(0.0)
 
     def step(self, t: float) -> CarrierState:
         return self.motion.state(t)
