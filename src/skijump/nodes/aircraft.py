@@ -30,7 +30,7 @@ class AircraftNode(LockstepNode):
         if final:
             return
         t = self.step_time(step)
-        outputs = self.stepper.step(t, *self.stage_inputs(inputs, t).values())
+        outputs = self.stepper.step(t, *self.stage_inputs(step).values())
         self.end_requested = self.stepper.ended  # the run ends early: the clock makes the next tick final
         self.publish_outputs(step + 1, outputs, {})
 

@@ -23,7 +23,7 @@ class AirwakeNode(LockstepNode):
         if final:
             return
         t = self.step_time(step)
-        data = self.stage_inputs(inputs, t)
+        data = self.stage_inputs(step)
         self.publish_outputs(step, self.stepper.step(t, *data.values()), data)
 
 

@@ -49,7 +49,7 @@ class LsoNode(LockstepNode):
         if final:
             return
         t = self.step_time(step)
-        data = self.stage_inputs(inputs, t)
+        data = self.stage_inputs(step)
         if not self.human:
             self.publish_outputs(step, self.stepper.step(t, *data.values()), data)
             return

@@ -104,6 +104,7 @@ class LockstepNode(Completion, Node):
         self._early: list[Callable[[], None]] = []  # messages received before the registration reply
         self._data_inputs: list[tuple[str, str]] = []  # (topic, message type) of every data input
         self._pending: list[tuple[str, bytes]] = []  # (topic, CDR) published since the last bundle
+        self._records: dict[str, dict[int, Any]] = {}  # input name -> step -> its record (add_input, convert)
         self._output_types: list[str] = []  # message type of every output stream
         self._bundle_pub: Any = None  # created with the first output stream
         self._bundled: dict[str, dict[str, tuple[str, Callable[[Any, bytes], object]]]] = {}  # bundle topic -> topic -> (type, handler)
@@ -146,7 +147,8 @@ class LockstepNode(Completion, Node):
         """Take the inputs and create the publishers of the step table's stage ``kind``."""
         self.stage = stage(kind)
         for name in self.stage.inputs:
-            self.add_input(name, STREAM[name].msgtype, STREAM[name].topic, bundled=in_bundles(name, recorder=False))
+            self.add_input(name, STREAM[name].msgtype, STREAM[name].topic, bundled=in_bundles(name, recorder=False),
+                           convert=True)
         self._outputs = {s.name: self.create_output(s.topic, s.msgtype) for s in self.stage.outputs}
         self._publish_order = [(s, self._outputs[s.name]) for s in sorted(self.stage.outputs, key=lambda s: not s.many)]
         return self.stage
@@ -163,9 +165,10 @@ class LockstepNode(Completion, Node):
         """The publisher of one of the stage's output streams."""
         return self._outputs[stream]
 
-    def stage_inputs(self, inputs: dict[str, Any], t: float) -> dict[str, Any]:
-        """The stage's input messages of a step as model records, by stream name (sim time ``t``)."""
-        return {name: FROM_MSG[name](inputs[name], t) for name in self.stage.inputs}
+    def stage_inputs(self, step: int) -> dict[str, Any]:
+        """The stage's inputs of step ``step`` as model records, by stream name (each converted when
+        it arrived: :meth:`add_input`)."""
+        return {name: self._records[name].pop(step) for name in self.stage.inputs}
 
     def publish_outputs(self, step: int, values: Any, data: dict[str, Any]) -> None:
         """Publish the stage's outputs (the stepper's result: one value, or a tuple) as the
@@ -179,14 +182,21 @@ class LockstepNode(Completion, Node):
                 pub.publish(m)
 
     def add_input(self, name: str, msgtype: str, topic: str, lag: int = 0, on_final: bool = False,
-                  bundled: bool = False) -> None:
+                  bundled: bool = False, convert: bool = False) -> None:
         """Require, for step k, the message (of type ``msgtype``, "package/msg/Name") on ``topic``
         whose ``step`` field is k - lag (at the final step only if ``on_final``); ``bundled``: take
-        it from its producer's bundles instead of the topic."""
+        it from its producer's bundles instead of the topic; ``convert``: also convert it to its
+        model record (``FROM_MSG``, at its step's sim time) as it arrives, for
+        :meth:`stage_inputs`: the inputs that come first are converted while the step still waits
+        for the others, not after the last (docs/performance.md)."""
         self.gate.declare(name, lag, on_final)
+        records = self._records.setdefault(name, {}) if convert else None
 
         def on_msg(msg: Any, data: bytes) -> None:
             if self.accept_input(name, topic, msg, data):
+                if records is not None:
+                    step = int(msg.step)
+                    records[step] = FROM_MSG[name](msg, self.step_time(step))
                 self._run_ready()
 
         (self.subscribe_bundled if bundled else self.subscribe_raw)(topic, msgtype, on_msg)
@@ -396,6 +406,8 @@ class LockstepNode(Completion, Node):
             self.on_step(step, time_ns, inputs, final)
             self.compute_s += time.perf_counter() - t0
             self.compute_cpu_s += time.thread_time() - c0
+            for records in self._records.values():
+                records.pop(step, None)  # the step's that on_step did not take (a final step's, a human's)
             if self.failure is not None:
                 return  # the step failed (fail was called): it is not acknowledged
             end_run = self.end_requested and not final and not gate.final_known

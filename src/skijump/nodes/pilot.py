@@ -47,7 +47,7 @@ class PilotNode(LockstepNode):
         if self.human:
             self.publisher("pilot").publish(pilot_to_msg(self.held.at(t), step, self.held.received_ns))
         else:
-            data = self.stage_inputs(inputs, t)
+            data = self.stage_inputs(step)
             self.publish_outputs(step, self.stepper.step(t, *data.values()), data)
 
 
