@@ -17,9 +17,9 @@ are the inertial poses of S and B (/tf, every step). A transform ``parent -> chi
 child's origin in the parent frame and the rotation taking child components to parent components
 (``R_IS`` for ``world_ned -> carrier_frd``), as tf2 defines it.
 
-The messages of every step (/tf and the odometries) are flat tuples (:mod:`skijump.record.codec`,
-built by position) computed in plain floats (the orientation as the quaternion of the Euler angles),
-the few others rosbags' classes; :func:`skijump.record.messages.to_cdr` encodes both.
+Every message is a flat tuple (:mod:`skijump.record.codec`), encoded by the codec; those of every
+step (/tf and the odometries) are built by position and computed in plain floats (the orientation
+as the quaternion of the Euler angles).
 
 Odometry (``/carrier/odom``, ``/aircraft/odom``): pose of the child frame in ``world_ned``, twist in
 the child frame (nav_msgs' convention): linear velocity ``R_SI v_I`` (``R_BI v_I``), angular velocity

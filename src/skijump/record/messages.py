@@ -1,10 +1,10 @@
 """A run's messages as plain data, and their CDR bytes.
 
-The streams the nodes exchange (the step table's) are flat tuples (:mod:`skijump.record.codec`),
-encoded and decoded without message objects. The other messages a bag records (/clock, the ticks
-and the standard messages the recorder derives) are instances of rosbags' classes of the type store
-(:func:`skijump.record.bag.typestore`: Jazzy's types and this project's ``msgs/``), as are the
-messages the analysis, the figures and the tests read from a bag (:meth:`skijump.record.bag.Bag.decode`).
+The messages a run writes (the streams the nodes exchange, /clock, the ticks and the standard
+messages the recorder derives) are flat tuples (:mod:`skijump.record.codec`), encoded and decoded
+without message objects. The messages the analysis, the figures and the tests read from a bag are
+instances of rosbags' classes of the type store (:func:`skijump.record.bag.typestore`: Jazzy's
+types and this project's ``msgs/``; :meth:`skijump.record.bag.Bag.decode`).
 :func:`to_cdr` encodes either kind as rosbags' encoder does (little endian, alignment padding
 zeroed): equal messages give equal bytes, whichever process encodes them. A node publishes those
 bytes as they are (rclpy takes serialized messages), and the recorder and the in-process runner
@@ -36,25 +36,6 @@ _NUMPY = {"bool": np.bool_, "byte": np.uint8, "char": np.uint8, "int8": np.int8,
 def message_type(msgtype: str) -> Any:
     """The class of ``msgtype`` ("package/msg/Name"); KeyError for a type the store does not hold."""
     return typestore().types[msgtype]
-
-
-Time = message_type("builtin_interfaces/msg/Time")
-Point, Vector3 = message_type("geometry_msgs/msg/Point"), message_type("geometry_msgs/msg/Vector3")
-
-
-def time_msg(ns: int) -> Any:
-    """builtin_interfaces/Time of ``ns`` nanoseconds (sim time since the run's start, or wall time)."""
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
-
-
-def vector3(a: Any) -> Any:
-    """geometry_msgs/Vector3 of the first three elements of ``a``."""
-    return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
-
-
-def point(a: Any) -> Any:
-    """geometry_msgs/Point of the first three elements of ``a``."""
-    return Point(x=float(a[0]), y=float(a[1]), z=float(a[2]))
 
 
 def msgtype_of(msg: Any) -> str:
