@@ -8,6 +8,7 @@
     ./skijump modes [--out DIR]
     ./skijump console pilot|lso [--domain-id N]
     ./skijump bench lockstep | run | physics | replay | clock
+    ./skijump bench run [SCENARIO] [--pairs N]
     ./skijump bench lockstep [--steps N]
     ./skijump check SCENARIO [--set KEY=VALUE]...
     ./skijump key FILE
@@ -28,7 +29,7 @@ import time
 from pathlib import Path
 
 from skijump.errors import BagError, ConfigError, SkijumpError
-from skijump.tools.cliargs import add_set_argument, default_domain, domain_id, parse_sets
+from skijump.tools.cliargs import add_set_argument, bounded_int, default_domain, domain_id, parse_sets
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -297,6 +298,9 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
                        help="for run, physics and replay: the scenario (default scenarios/paper_sea_state_4.yaml)")
     bench.add_argument("--steps", type=int, default=3000, help="lockstep steps per measurement (default 3000)")
     bench.add_argument("--seconds", type=float, default=3.0, help="ping-pong measurement time (default 3 s)")
+    bench.add_argument("--pairs", type=bounded_int(1, 20), default=1,
+                       help="for run: distributed runs and floors, alternating, in [1, 20] (default 1); "
+                       "with more than one, each pair's figures and their medians")
     bench.add_argument("--domain-id", type=domain_id, default=None, help="ROS_DOMAIN_ID to use (default: $ROS_DOMAIN_ID or 0)")
     bench.set_defaults(func=cmd_bench)
     return p

@@ -12,6 +12,10 @@ per second, and for the run and its floor the CPU of every node a step (from its
 its exit; the clock's from tick 0) with the real-time factor that CPU allows on this machine's
 cores (``*_cpu_bound_rtf``: the bound were every core busy all the time). The last two lines are
 ``distributed_over_floor=<ratio>`` and ``distributed_rtf=<factor>``.
+
+``--pairs N`` runs the distributed run and its floor N times, alternating, and prints each pair's
+real-time factors and ratio, then the medians (the per-node figures are the first pair's): one
+pair's ratio varies by +-0.06 on a shared machine (docs/performance.md).
 """
 
 from __future__ import annotations
@@ -19,9 +23,11 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import statistics
 import tempfile
 import time
 from pathlib import Path
+from typing import NamedTuple
 
 import yaml
 
@@ -32,6 +38,32 @@ from skijump.sim.scenario import load_scenario, scenario_document
 from skijump.tools.bench_lockstep import Capture
 from skijump.tools.inprocess import run_in_process
 from skijump.tools.launcher import Launcher
+
+
+class _Pair(NamedTuple):
+    """One distributed run and its floor: steps, the clock's wall time (s), all nodes' CPU in the run (s)."""
+
+    dist_steps: int
+    dist_wall: float
+    dist_cpu: float
+    floor_steps: int
+    floor_wall: float
+    floor_cpu: float
+    dt_s: float
+    sim_s: float  # the scenario's simulated time (the in-process run's)
+
+    @property
+    def rtf(self) -> float:
+        return self.sim_s / self.dist_wall
+
+    @property
+    def floor_rtf(self) -> float:
+        return self.floor_steps * self.dt_s / self.floor_wall
+
+    @property
+    def over_floor(self) -> float:
+        # per step: a run that ends early (a wheel in the sea) has fewer steps than its floor
+        return (self.dist_steps * self.dt_s / self.dist_wall) / self.floor_rtf
 
 
 def _distributed(path: Path, scenario: Config, out: Path, domain: int, floor: bool) -> tuple[int, float, float, str]:
@@ -73,18 +105,30 @@ def main(args: argparse.Namespace, domain: int) -> int:
         print(f"in_process_wall_s={inproc_wall:.2f}  in_process_rtf={sim_s / inproc_wall:.2f}  "
               f"in_process_peak_rss_mb={peak_rss_mb():.0f}")
 
-        dist_steps, dist_wall, dist_cpu, text = _distributed(path, scenario, Path(tmp) / "dist", domain, floor=False)
-        # the floor runs as many steps as the run did (its nodes never end a run early)
-        floor_path = Path(tmp) / "floor.yaml"
-        steps = [("sim.end_time_s", dist_steps * scenario.sim.dt_s)]
-        floor_path.write_text(yaml.safe_dump(scenario_document(path, steps), sort_keys=False), encoding="utf-8")
-        floor_steps, floor_wall, floor_cpu, _ = _distributed(floor_path, load_scenario(floor_path), Path(tmp) / "floor", domain, floor=True)
+        pairs: list[_Pair] = []
+        for k in range(args.pairs):  # a distributed run, then its floor
+            dist_steps, dist_wall, dist_cpu, out = _distributed(path, scenario, Path(tmp) / f"dist{k}", domain, floor=False)
+            # the floor runs as many steps as the run did (its nodes never end a run early)
+            floor_path = Path(tmp) / f"floor{k}.yaml"
+            steps = [("sim.end_time_s", dist_steps * scenario.sim.dt_s)]
+            floor_path.write_text(yaml.safe_dump(scenario_document(path, steps), sort_keys=False), encoding="utf-8")
+            floor_steps, floor_wall, floor_cpu, _ = _distributed(floor_path, load_scenario(floor_path), Path(tmp) / f"floor{k}",
+                                                                 domain, floor=True)
+            pair = _Pair(dist_steps, dist_wall, dist_cpu, floor_steps, floor_wall, floor_cpu, scenario.sim.dt_s, sim_s)
+            pairs.append(pair)
+            if k == 0:
+                text = out
+                n_msgs = sum(open_bag(Path(tmp) / "dist0" / "bag").counts.values())
+            if args.pairs > 1:
+                print(f"pair {k + 1}: distributed_rtf={pair.rtf:.2f}  floor_rtf={pair.floor_rtf:.2f}  "
+                      f"distributed_over_floor={pair.over_floor:.2f}")
         compute = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute ([0-9.]+) s", text)}
         step_cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute .*on-step CPU ([0-9.]+) s", text)}
         rss = {n: float(m) for n, m in re.findall(r"\[(\w+)\] \[INFO\] compute .*peak RSS ([0-9.]+) MB", text)}
         cpu = _run_cpu(text)
-        bag = open_bag(Path(tmp) / "dist" / "bag")
-        n_msgs = sum(bag.counts.values())
+    dist_steps, dist_wall = pairs[0].dist_steps, pairs[0].dist_wall
+    if args.pairs > 1:
+        print(f"the distributed run of pair 1 (of {args.pairs}):")
     print(f"distributed_wall_s={dist_wall:.2f} (tick 0 to the last acknowledgement)")
     for name, c in sorted(compute.items()):
         print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time; CPU {step_cpu.get(name, 0.0):5.2f} s), "
@@ -98,11 +142,13 @@ def main(args: argparse.Namespace, domain: int) -> int:
     print(f"messaging_and_waiting_share_of_wall={1 - critical / dist_wall:.2f}  (all models' compute: {physics:.2f} s)")
     print(f"recorder_compute_s={compute.get('recorder', 0.0):.2f}  messages_recorded={n_msgs}  "
           f"messages_per_s={n_msgs / dist_wall:.0f}")
-    # per step: a run that ends early (a wheel in the sea) has fewer steps than its floor
-    floor_rtf = floor_steps * scenario.sim.dt_s / floor_wall
-    print(f"floor_wall_s={floor_wall:.2f}  floor_rtf={floor_rtf:.2f}  ({floor_steps} steps of the same graph, no model compute)")
-    print(_cpu_figures("distributed", dist_steps, dist_cpu, scenario.sim.dt_s))
-    print(_cpu_figures("floor", floor_steps, floor_cpu, scenario.sim.dt_s))
-    print(f"distributed_over_floor={(dist_steps * scenario.sim.dt_s / dist_wall) / floor_rtf:.2f}")
-    print(f"distributed_rtf={sim_s / dist_wall:.2f}")
+    if args.pairs > 1:
+        print(f"medians of the {args.pairs} pairs:")
+    floor_steps = pairs[0].floor_steps  # every pair's run and floor run the same steps (deterministic)
+    print(f"floor_wall_s={statistics.median(p.floor_wall for p in pairs):.2f}  "
+          f"floor_rtf={statistics.median(p.floor_rtf for p in pairs):.2f}  ({floor_steps} steps of the same graph, no model compute)")
+    print(_cpu_figures("distributed", dist_steps, statistics.median(p.dist_cpu for p in pairs), scenario.sim.dt_s))
+    print(_cpu_figures("floor", floor_steps, statistics.median(p.floor_cpu for p in pairs), scenario.sim.dt_s))
+    print(f"distributed_over_floor={statistics.median(p.over_floor for p in pairs):.2f}")
+    print(f"distributed_rtf={statistics.median(p.rtf for p in pairs):.2f}")
     return 0

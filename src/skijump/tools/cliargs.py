@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+from collections.abc import Callable
 
 from skijump.errors import ConfigError
 
@@ -17,6 +18,21 @@ def domain_id(text: str) -> int:
     if not 0 <= value <= 232:
         raise argparse.ArgumentTypeError(f"{value} is out of range; ROS_DOMAIN_ID must be in [0, 232]")
     return value
+
+
+def bounded_int(lo: int, hi: int) -> Callable[[str], int]:
+    """argparse type: an integer in [lo, hi]."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{value} is out of range; it must be in [{lo}, {hi}]")
+        return value
+
+    return parse
 
 
 def default_domain() -> int:
