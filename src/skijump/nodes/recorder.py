@@ -93,15 +93,16 @@ class RecorderNode(LockstepNode):
         self.bag = BagWriter(out / "bag", scenario_text(scenario), storage)
         # a stream of any number of messages per step ("many": the events) is held apart, by step,
         # until the first stream of its stage (the aircraft state) announces how many there are
-        self.many: dict[str, dict[int, list[Any]]] = {s.name: {} for s in STREAMS if s.many}
+        self.many: dict[str, dict[int, list[tuple[Any, bytes | None]]]] = {s.name: {} for s in STREAMS if s.many}
         for s in STREAMS:
             if not s.many:
                 self.gate.declare(s.name, 0, s.name in AT_FINAL)
             self.subscribe_bundled(s.topic, s.msgtype, self._receiver(s.name, s.topic))
         self.gate.extra = self._many_held
-        # id of a held stream message -> its bytes for the bag, cut from the bytes received (run id
-        # and tag emptied) when they are a node's, so that they need not be encoded again
-        self._cdr: dict[int, bytes] = {}
+        # (stream, step) of a held stream message -> its bytes for the bag, cut from the bytes received
+        # (run id and tag emptied) when they are a node's, so that they need not be encoded again (a
+        # many-stream's messages are held with theirs)
+        self._cdr: dict[tuple[str, int], bytes | None] = {}
         self.scene = SceneStream(scenario, self._dt_ns)
         self.derived_pubs = {topic: self.create_publisher(message_class(DERIVED[topic]), topic, qos)
                              for topic, qos in DERIVED_QOS.items()}
@@ -119,11 +120,10 @@ class RecorderNode(LockstepNode):
             cdr = self.signer.unsigned_cdr(data, msg.auth)  # bags do not depend on the run: no run id, no tag
             if held is None:
                 if self.accept_input(name, topic, msg, verified=True):
-                    self._keep_cdr(msg, cdr)
+                    self._cdr[name, int(msg.step)] = cdr
                     self._run_ready()
             elif self.gate.last_step < int(msg.step) <= self._final_step:
-                held.setdefault(int(msg.step), []).append(msg)
-                self._keep_cdr(msg, cdr)
+                held.setdefault(int(msg.step), []).append((msg, cdr))
                 if getattr(msg, "kind", None) == END_EVENT:  # the aircraft's last step: the run's final
                     self.gate.end_at(int(msg.step))
                 self._run_ready()
@@ -131,10 +131,6 @@ class RecorderNode(LockstepNode):
                 self.drop_foreign(topic, f"a message for step {msg.step}, which is past or beyond the run")
 
         return on_msg
-
-    def _keep_cdr(self, msg: Any, cdr: bytes | None) -> None:
-        if cdr is not None:
-            self._cdr[id(msg)] = cdr
 
     def _announced(self, name: str, step: int) -> Any:
         """The message announcing how many messages of the many-stream ``name`` step ``step`` has."""
@@ -153,9 +149,9 @@ class RecorderNode(LockstepNode):
         except OSError as exc:  # a full disk or an I/O error: the run cannot be recorded
             self.fail(f"cannot write the bag {self.bag.path}: {exc.strerror or exc} (at step {step})")
 
-    def _write(self, topic: str, time_ns: int, msg: Any) -> bytes:
-        """Record a message (and serve it live; a stream's without run id and tag); returns its CDR bytes."""
-        cdr = self._cdr.pop(id(msg), None)
+    def _write(self, topic: str, time_ns: int, msg: Any, cdr: bytes | None = None) -> bytes:
+        """Record a message (and serve it live; a stream's without run id and tag) with its bytes
+        ``cdr`` if it came with them; returns its CDR bytes."""
         if cdr is None:  # encoded here: the recorder's own messages, or a stream's in another encoder's bytes
             cdr = to_cdr(msg._replace(run_id="", auth="") if getattr(msg, "run_id", "") else msg)
         self.bag.write_cdr(topic, time_ns, cdr)
@@ -170,8 +166,9 @@ class RecorderNode(LockstepNode):
         for s in STREAMS:
             if not s.many:
                 msg = inputs[s.name]
+                cdr = self._cdr.pop((s.name, step), None)
                 if msg is not None:
-                    write(s.topic, stamp_ns(msg), msg)
+                    write(s.topic, stamp_ns(msg), msg, cdr)
                 continue
             got = self.many[s.name].pop(step, [])
             head = inputs[PRODUCER[s.name].outputs[0].name]
@@ -179,10 +176,8 @@ class RecorderNode(LockstepNode):
             if len(got) > announced:  # more than announced: the surplus is someone else's
                 self.drop_foreign(s.topic, f"{len(got)} messages for step {step}, {announced} announced; "
                                            f"recorded the first {announced}")  # fmt: skip
-                for m in got[announced:]:
-                    self._cdr.pop(id(m), None)
-            for m in got[:announced]:
-                write(s.topic, stamp_ns(m), m)
+            for m, cdr in got[:announced]:
+                write(s.topic, stamp_ns(m), m, cdr)
         for topic, msg in self.scene.messages(step, inputs["carrier"], inputs["aircraft"], final):
             publish_derived(self.derived_pubs[topic], topic, write(topic, time_ns, msg))
         if final:
