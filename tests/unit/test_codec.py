@@ -15,7 +15,7 @@ import pytest
 from skijump.nodes.convert import FROM_MSG, stream_messages
 from skijump.record import codec
 from skijump.record.bag import typestore
-from skijump.record.messages import default_message, message_type, to_cdr
+from skijump.record.messages import message_type, to_cdr
 from skijump.record.steptable import BUNDLE_TYPE, CLOCK_TYPE, DERIVED, STREAMS, TICK_TYPE
 from skijump.sim.runner import run
 from skijump.sim.scenario import load_scenario
@@ -58,6 +58,26 @@ def _field(node: int, desc: Any, rng: random.Random) -> Any:
 def _nested(msgtype: str, rng: random.Random) -> Any:
     """A rosbags message of ``msgtype`` with every field random (extremes included)."""
     return message_type(msgtype)(*(_field(node, desc, rng) for _, (node, desc) in typestore().fielddefs[msgtype][1]))
+
+
+def _default_message(msgtype: str) -> Any:
+    """A rosbags message of ``msgtype`` with every field zero, false, "", an empty sequence or an
+    array of such (the default values a .msg file may give, such as a Quaternion's w = 1, are not
+    applied: rosbags' type store does not keep them)."""
+    return message_type(msgtype)(*(_default_field(node, desc) for _, (node, desc) in typestore().fielddefs[msgtype][1]))
+
+
+def _default_field(node: int, desc: Any) -> Any:
+    if node == codec.NAME:
+        return _default_message(desc)
+    if node == codec.BASE:
+        kind = desc[0]
+        return "" if kind == "string" else False if kind == "bool" else 0.0 if kind.startswith("float") else 0
+    (sub, subdesc), length = desc
+    n = length if node == codec.ARRAY else 0
+    if sub == codec.BASE and subdesc[0] != "string":
+        return np.zeros(n, dtype=_NUMPY[subdesc[0]])
+    return [_default_field(sub, subdesc) for _ in range(n)]
 
 
 def _flatten(msg: Any, msgtype: str) -> list[Any]:
@@ -107,7 +127,7 @@ def test_encoding_is_rosbags_and_decoding_reads_rosbags_in_both_byte_orders(msgt
 
 @pytest.mark.parametrize("msgtype", TYPES)
 def test_the_default_tuple_is_rosbags_default_message(msgtype: str) -> None:
-    assert codec.encode(codec.default(msgtype)) == to_cdr(default_message(msgtype))
+    assert codec.encode(codec.default(msgtype)) == to_cdr(_default_message(msgtype))
     assert codec.flat_type(msgtype).__msgtype__ == msgtype
 
 

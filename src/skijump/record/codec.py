@@ -35,7 +35,7 @@ from typing import Any
 from skijump.errors import SkijumpError
 from skijump.record.bag import typestore
 
-# rosbags' node types of a field definition (rosbags.interfaces.Nodetype), by value (also for skijump.record.messages)
+# rosbags' node types of a field definition (rosbags.interfaces.Nodetype), by value
 BASE, NAME, ARRAY, SEQUENCE = 1, 2, 3, 4
 # struct format character and size (= CDR alignment) of each primitive type
 _PRIMITIVES = {"bool": "?", "byte": "B", "char": "B", "int8": "b", "uint8": "B", "int16": "h", "uint16": "H",

@@ -18,19 +18,11 @@ are ``str``. Importing this module builds the type store (~0.3 s, once per proce
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from functools import cache
 from typing import Any
 
-import numpy as np
-
 from skijump.record.bag import typestore
-from skijump.record.codec import ARRAY, BASE, NAME, encode
+from skijump.record.codec import encode
 from skijump.units import NS_PER_S
-
-_NUMPY = {"bool": np.bool_, "byte": np.uint8, "char": np.uint8, "int8": np.int8, "uint8": np.uint8,
-          "int16": np.int16, "uint16": np.uint16, "int32": np.int32, "uint32": np.uint32,
-          "int64": np.int64, "uint64": np.uint64, "float32": np.float32, "float64": np.float64}  # fmt: skip
 
 
 def message_type(msgtype: str) -> Any:
@@ -63,34 +55,3 @@ def stamp_ns(msg: Any) -> int:
 def from_cdr(data: bytes, msgtype: str) -> Any:
     """The message of type ``msgtype`` that CDR bytes hold (rosbags raises on bytes that are not one)."""
     return typestore().deserialize_cdr(data, msgtype)
-
-
-def default_message(msgtype: str) -> Any:
-    """A message of ``msgtype`` with every field zero, false, "", an empty sequence or an array of
-    such (the default values a .msg file may give, such as a Quaternion's w = 1, are not applied:
-    rosbags' type store does not keep them)."""
-    return _default_factory(msgtype)()
-
-
-@cache
-def _default_factory(msgtype: str) -> Callable[[], Any]:
-    cls = message_type(msgtype)
-    fields = [_field_default(node, desc) for _, (node, desc) in typestore().fielddefs[msgtype][1]]
-    return lambda: cls(*(make() for make in fields))
-
-
-def _field_default(node: int, desc: Any) -> Callable[[], Any]:
-    if node == NAME:
-        return _default_factory(desc)
-    if node == BASE:
-        kind = desc[0]
-        value: Any = "" if kind in ("string", "wstring") else False if kind == "bool" else 0.0 if kind.startswith("float") else 0
-        return lambda: value
-    (sub, subdesc), length = desc
-    if sub == BASE and subdesc[0] in _NUMPY:
-        dtype = _NUMPY[subdesc[0]]
-        size = length if node == ARRAY else 0
-        return lambda: np.zeros(size, dtype=dtype)
-    element = _field_default(sub, subdesc)
-    count = length if node == ARRAY else 0
-    return lambda: [element() for _ in range(count)]
