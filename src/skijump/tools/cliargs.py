@@ -9,30 +9,25 @@ from collections.abc import Callable
 from skijump.errors import ConfigError
 
 
-def domain_id(text: str) -> int:
-    """argparse type: a ROS_DOMAIN_ID in [0, 232]."""
+def _int_in(text: str, lo: int, hi: int, rule: str) -> int:
+    """``text`` as an integer in [lo, hi] (argparse's type error, ending in ``rule``, if it is not)."""
     try:
         value = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-    if not 0 <= value <= 232:
-        raise argparse.ArgumentTypeError(f"{value} is out of range; ROS_DOMAIN_ID must be in [0, 232]")
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(f"{value} is out of range; {rule}")
     return value
+
+
+def domain_id(text: str) -> int:
+    """argparse type: a ROS_DOMAIN_ID in [0, 232]."""
+    return _int_in(text, 0, 232, "ROS_DOMAIN_ID must be in [0, 232]")
 
 
 def bounded_int(lo: int, hi: int) -> Callable[[str], int]:
     """argparse type: an integer in [lo, hi]."""
-
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-        if not lo <= value <= hi:
-            raise argparse.ArgumentTypeError(f"{value} is out of range; it must be in [{lo}, {hi}]")
-        return value
-
-    return parse
+    return lambda text: _int_in(text, lo, hi, f"it must be in [{lo}, {hi}]")
 
 
 def default_domain() -> int:
