@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import os
+import threading
 
 import pytest
 
@@ -15,3 +16,22 @@ def domain_id() -> int:
     """A ROS_DOMAIN_ID for one test: distinct within this pytest run and, through the process id,
     unlikely to meet another run's (concurrent pytest runs on the machine use other offsets)."""
     return 100 + (os.getpid() * 7 + next(_counter)) % 130
+
+
+@pytest.fixture(scope="session")
+def realtime_allowed() -> bool:
+    """Whether this user may put a thread under SCHED_FIFO (root, CAP_SYS_NICE or an RLIMIT_RTPRIO):
+    tried in a short-lived thread of its own, so no other thread's scheduling changes."""
+    allowed: list[bool] = []
+
+    def probe() -> None:
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(1))
+            allowed.append(True)
+        except (PermissionError, AttributeError):  # refused, or not Linux
+            allowed.append(False)
+
+    thread = threading.Thread(target=probe)
+    thread.start()
+    thread.join()
+    return allowed[0]

@@ -4,6 +4,7 @@ distributed over six node processes equal the in-process run."""
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -35,11 +36,18 @@ def short_paper(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPat
     return write_scenario(tmp_path_factory.mktemp(name) / f"{name}.yaml", doc)
 
 
-def test_distributed_run_equals_in_process_run(short_paper: Path, tmp_path: Path, domain_id: int) -> None:
+def test_distributed_run_equals_in_process_run(short_paper: Path, tmp_path: Path, domain_id: int, realtime_allowed: bool) -> None:
     res = skijump(["run", str(short_paper), "--out", str(tmp_path / "dist"), "--domain-id", str(domain_id)], domain_id, timeout=300)
     assert res.returncode == 0, res.stdout[-3000:] + res.stderr
     for name in ("carrier", "airwake", "aircraft", "pilot", "lso", "recorder"):
         assert f"[{name}] [INFO] registered with the lockstep clock" in res.stdout  # its own process
+    # the chain of every step (airwake, pilot, LSO, aircraft) ran under SCHED_FIFO where the kernel
+    # allows it (the scenario's clock.realtime_priority 1), the others at normal priority: each
+    # node's last line gives its main thread's policy as the kernel reported it at its close
+    fifo = "SCHED_FIFO priority 1" if realtime_allowed else "normal scheduling"
+    for name, said in (("airwake", fifo), ("aircraft", fifo), ("pilot", fifo), ("lso", fifo),
+                       ("carrier", "normal scheduling"), ("recorder", "normal scheduling")):
+        assert re.search(rf"\[{name}\] \[INFO\] compute .*, {said} \(done\)", res.stdout), (name, res.stdout[-3000:])
     scenario = validate_scenario(yaml.safe_load(short_paper.read_text()))
     result = run_in_process(scenario, tmp_path / "inproc")
 

@@ -31,6 +31,7 @@ from std_srvs.srv import Trigger
 
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, proof, scenario_hash, verify
+from skijump.nodes.priority import use_normal, use_realtime
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s, run_node
 from skijump.params import Config
 from skijump.sim.lockstep import ClockCore, Foreign, Pacer, dt_to_ns, step_count
@@ -86,8 +87,10 @@ class ClockNode(Completion, Node):
     def start(self) -> None:
         expected = ", ".join(self.core.expected)
         keyed = "authenticated with the run key" if self.signer.key is not None else "without a run key (not authenticated)"
-        self.get_logger().info(f"run {self.signer.run_id}, {keyed}; waiting for {len(self.core.expected)} participant(s): {expected}")
         freeze_heap()
+        sched = use_realtime(self.cfg.realtime_priority)
+        self.get_logger().info(f"run {self.signer.run_id}, {keyed}; {sched}; "
+                               f"waiting for {len(self.core.expected)} participant(s): {expected}")
         self._publish_status()
 
     def _on_other_status(self, msg: ClockStatus) -> None:
@@ -115,6 +118,7 @@ class ClockNode(Completion, Node):
         return self.context.get_domain_id()
 
     def close(self, reason: str) -> None:
+        use_normal()
         if not self.done:
             self.state = ClockStatus.STATE_FAILED
             self.message = reason

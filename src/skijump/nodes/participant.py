@@ -37,7 +37,8 @@ from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
 from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages
-from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, peak_rss_mb, process_cpu_s
+from skijump.nodes.priority import on_critical_path, scheduling, use_normal, use_realtime
+from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, node_spec, peak_rss_mb, process_cpu_s
 from skijump.params import Config
 from skijump.record.bundle import MalformedBundle, pack, unpack
 from skijump.record.codec import MalformedMessage, decode, default, encode, flat_type
@@ -338,7 +339,8 @@ class LockstepNode(Completion, Node):
         self._registered = True
         self._cpu_registered = process_cpu_s()
         self._last_heard = time.monotonic()
-        self.get_logger().info("registered with the lockstep clock")
+        priority = self.scenario.clock.realtime_priority if on_critical_path(node_spec(self.scenario, self.participant).kind) else 0
+        self.get_logger().info(f"registered with the lockstep clock; {use_realtime(priority) if priority else 'normal scheduling'}")
         self.on_registered()
         early, self._early = self._early, []
         for handle in early:
@@ -369,11 +371,13 @@ class LockstepNode(Completion, Node):
         if self.failure is not None:
             reason = f"failed: {self.failure}"
         self.send_bundle()  # what was published since the last acknowledgement (a failed or interrupted run)
+        sched = scheduling()  # what the run had (priority), before the teardown gives it up
+        use_normal()
         self.on_close(reason)
         steps = self.gate.last_step + 1
         rss_mb = peak_rss_mb()
         self.get_logger().info(f"compute {self.compute_s:.3f} s (on-step CPU {self.compute_cpu_s:.2f} s) in {steps} steps, "
-                               f"{cpu_line(self._cpu_registered)}, peak RSS {rss_mb:.0f} MB ({reason})")  # fmt: skip
+                               f"{cpu_line(self._cpu_registered)}, peak RSS {rss_mb:.0f} MB, {sched} ({reason})")  # fmt: skip
 
     def tick_problem(self, msg: Tick) -> str | None:
         """Why a tick (a grant) cannot be this run's (None if it can be)."""
