@@ -6,8 +6,8 @@ acknowledgements go to the clock, which grants the next window. Under Linux's no
 process woken by a message on that chain can wait for a core behind one that is not on it (the
 recorder writing its bag, the carrier working ahead, any other program). Under ``SCHED_FIFO`` it
 takes a core at once and keeps it until it waits again; the processes off the chain run whenever
-the chain waits, which on 2 cores is most of the time (docs/performance.md: the default run 5.1 to
-7.3x real time, measured A/B in one sitting).
+the chain waits, which on 2 cores is most of the time (docs/performance.md: the default run 5.9 to
+8.2x real time, medians of five alternating runs).
 
 The scenario's ``clock.realtime_priority`` (1-99; 0: normal scheduling) is the ``SCHED_FIFO``
 priority of the clock and of every participant on the chain (:func:`on_critical_path`).
