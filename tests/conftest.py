@@ -5,8 +5,12 @@ from __future__ import annotations
 import itertools
 import os
 import threading
+import time
+from collections.abc import Iterator
 
 import pytest
+
+from skijump.tools.shm import clean_leftovers
 
 _counter = itertools.count()
 
@@ -35,3 +39,14 @@ def realtime_allowed() -> bool:
     thread.start()
     thread.join()
     return allowed[0]
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _shared_memory_left_by_killed_nodes() -> Iterator[None]:
+    """After the session, remove the Fast DDS files in /dev/shm that no live process uses, created
+    during it: the launcher does so after each run, but a test that kills nodes it started itself
+    (test_faults leaves a crashed run's on purpose, to start another over them) would leave them on
+    the machine (~0.5 MB a participant)."""
+    since = time.time()
+    yield
+    clean_leftovers(since)

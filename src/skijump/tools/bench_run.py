@@ -125,6 +125,8 @@ def main(args: argparse.Namespace, domain: int) -> int:
         compute = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute ([0-9.]+) s", text)}
         step_cpu = {n: float(c) for n, c in re.findall(r"\[(\w+)\] \[INFO\] compute .*on-step CPU ([0-9.]+) s", text)}
         rss = {n: float(m) for n, m in re.findall(r"\[(\w+)\] \[INFO\] compute .*peak RSS ([0-9.]+) MB", text)}
+        # each node's scheduling in the run (skijump.nodes.priority), as its last line gives it
+        sched = dict(re.findall(r"\[(\w+)\] \[INFO\] compute .*peak RSS [0-9.]+ MB, (SCHED_FIFO priority \d+|normal scheduling)", text))
         cpu = _run_cpu(text)
     dist_steps, dist_wall = pairs[0].dist_steps, pairs[0].dist_wall
     if args.pairs > 1:
@@ -132,7 +134,7 @@ def main(args: argparse.Namespace, domain: int) -> int:
     print(f"distributed_wall_s={dist_wall:.2f} (tick 0 to the last acknowledgement)")
     for name, c in sorted(compute.items()):
         print(f"  {name:10s} compute {c:6.2f} s  ({c / dist_wall:5.1%} of the wall time; CPU {step_cpu.get(name, 0.0):5.2f} s), "
-              f"CPU in the run {cpu.get(name, 0.0):5.2f} s, peak RSS {rss.get(name, 0.0):.0f} MB")
+              f"CPU in the run {cpu.get(name, 0.0):5.2f} s, peak RSS {rss.get(name, 0.0):.0f} MB, {sched.get(name, '?')}")
     print(f"  clock      CPU in the run {cpu.get('clock', 0.0):5.2f} s (a node's CPU since it registered; the clock's since tick 0)")
     physics = sum(c for n, c in compute.items() if n != "recorder")
     # the carrier works a step ahead (off the critical path); airwake, pilot and LSO run side by side
