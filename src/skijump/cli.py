@@ -229,7 +229,8 @@ TOOL_COMMANDS = (  # name, module, argument adder, command function, help
 
 
 def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
-    """The parser; with ``chosen``, only that command's module is imported for its arguments."""
+    """The parser; only the ``chosen`` command's module is imported for its arguments (none without
+    a command: the top-level help lists the commands alone, and stays well under a second)."""
     from skijump.record.live import add_live_arguments
 
     p = argparse.ArgumentParser(prog="skijump", description="Carrier-based aircraft ski-jump takeoff simulation (ROS 2 Jazzy).")
@@ -253,7 +254,7 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     # parsed, so that e.g. `./skijump clock status` does not load numpy and the analysis first
     for name, module, add, func, text in TOOL_COMMANDS:
         sp = sub.add_parser(name, help=text)
-        if chosen in (None, name):
+        if name == chosen:
             mod = importlib.import_module(module)
             getattr(mod, add)(sp)
             sp.set_defaults(func=getattr(mod, func))

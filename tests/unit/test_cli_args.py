@@ -23,3 +23,20 @@ def test_an_out_of_range_option_is_refused_by_name(argv, message, capsys):
     assert exit_info.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].endswith(f"error: {message}"), err
+
+
+def test_the_top_level_help_lists_every_command_without_loading_the_models() -> None:
+    # a fresh interpreter: what `./skijump --help` imports (numpy, numba and rosbags take ~0.6 s to
+    # load: the help must stay under a second, issue 10's start-up target)
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom skijump import cli\ntry:\n    cli.main(['--help'])\nexcept SystemExit as e:\n    code = e.code\n"
+            "print('LOADED', code, *sorted({m.split('.')[0] for m in sys.modules} & {'numpy', 'numba', 'rosbags', 'rclpy'}))")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    *help_text, loaded = res.stdout.strip().splitlines()
+    assert loaded == "LOADED 0"  # exit code 0, none of the heavy packages
+    listed = "\n".join(help_text)
+    for name in [n for n, *_ in cli.TOOL_COMMANDS] + ["run", "bag", "key", "env-plot", "check", "clock", "bench"]:
+        assert f"    {name} " in listed or f"    {name}\n" in listed, name
