@@ -36,7 +36,7 @@ def test_minimal_scenario_gets_defaults() -> None:
         ({"sim": {"dt_s": 0.01, "end_time_s": 0.001}}, r"sim\.end_time_s: 0\.001 is shorter than one step"),
         ({"clock": {"mode": "turbo"}}, r"clock\.mode: 'turbo' is not allowed; expected one of 'asap', 'paced'"),
         ({"seed": -1}, r"seed: -1 is out of range"),
-        ({"clock": {"realtime_priority": 100}}, r"clock\.realtime_priority: 100 is out of range; allowed integer in \[0, 99\]"),
+        ({"clock": {"realtime_priority": 50}}, r"clock\.realtime_priority: 50 is out of range; allowed integer in \[0, 49\]"),
         ({"clock": {"realtime_priority": 1.5}}, r"clock\.realtime_priority: 1\.5 is not a whole number"),
         ({"extra": 1}, r"extra: unknown key"),
     ],

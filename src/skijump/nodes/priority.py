@@ -9,8 +9,10 @@ takes a core at once and keeps it until it waits again; the processes off the ch
 the chain waits, which on 2 cores is most of the time (docs/performance.md: the default run 5.9 to
 8.2x real time, medians of five alternating runs).
 
-The scenario's ``clock.realtime_priority`` (1-99; 0: normal scheduling) is the ``SCHED_FIFO``
-priority of the clock and of every participant on the chain (:func:`on_critical_path`).
+The scenario's ``clock.realtime_priority`` (1-49; 0: normal scheduling) is the ``SCHED_FIFO``
+priority of the clock and of every participant on the chain (:func:`on_critical_path`); it stays
+below the kernel's interrupt threads (priority 50), the network's among them, which deliver the
+chain's messages between hosts.
 A process takes it once its start-up is done (the clock when it starts listening for
 registrations, a participant when the clock accepts it: numba's compilation and loading are
 behind it), for all its threads (Fast DDS's receive threads are on the chain too), and gives it up

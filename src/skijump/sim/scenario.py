@@ -95,9 +95,10 @@ CLOCK = Section(
                                       doc="wall time allowed for every participant to register, and for its first step"),
         "start_paused": Flag(default=False, doc="wait for the resume or step service before the first tick"),
         "progress_period_s": Number("s", 0.1, 60.0, default=1.0, doc="wall period of progress reports"),
-        "realtime_priority": Number("-", 0, 99, default=1, integer=True,
+        "realtime_priority": Number("-", 0, 49, default=1, integer=True,
                                     doc="SCHED_FIFO priority of the clock and of the participants on each step's "
-                                    "critical path (skijump.nodes.priority; needs root or CAP_SYS_NICE); 0: normal scheduling"),
+                                    "critical path (skijump.nodes.priority; needs root or CAP_SYS_NICE), below the kernel's "
+                                    "interrupt threads (50); 0: normal scheduling"),
     },
 )
 
