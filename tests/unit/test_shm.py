@@ -33,3 +33,16 @@ def test_files_younger_than_the_minimum_age_are_kept(tmp_path: Path) -> None:
     young = tmp_path / "fastrtps_port7001"
     young.write_bytes(b"x")  # just created: its process may not have mapped it yet
     assert shm.clean_leftovers(0.0, tmp_path) == [] and young.exists()
+
+
+def test_a_file_too_young_to_judge_is_left_or_waited_for(tmp_path: Path, monkeypatch) -> None:
+    # a file created a moment ago may be about to be mapped by its maker: it is not removed at once;
+    # with wait_young (the launcher, every node gone) the call waits until it is MIN_AGE_S old
+    monkeypatch.setattr(shm, "MIN_AGE_S", 0.3)
+    since = time.time() - 0.01
+    young = tmp_path / "fastrtps_port7415"
+    young.write_bytes(b"\0" * 64)
+    assert shm.clean_leftovers(since, tmp_path) == [] and young.exists()
+    t0 = time.monotonic()
+    assert shm.clean_leftovers(since, tmp_path, wait_young=True) == [young.name]
+    assert not young.exists() and time.monotonic() - t0 < 1.0  # waited no longer than MIN_AGE_S (+ slack)

@@ -247,7 +247,7 @@ class Launcher:
         started that no live process uses any more (those of a killed node, stale port files)."""
         from skijump.tools.shm import clean_leftovers
 
-        removed = clean_leftovers(since)
+        removed = clean_leftovers(since, wait_young=True)
         if removed:
             self.say(f"removed {len(removed)} Fast DDS shared-memory file(s) left by stopped nodes from /dev/shm")
 

@@ -39,22 +39,31 @@ def in_use(shm_dir: Path = SHM_DIR) -> set[str]:
     return used
 
 
-def clean_leftovers(since: float, shm_dir: Path = SHM_DIR) -> list[str]:
+def clean_leftovers(since: float, shm_dir: Path = SHM_DIR, wait_young: bool = False) -> list[str]:
     """Remove this user's Fast DDS files in ``shm_dir`` created at or after ``since`` (wall time, s)
-    that no live process uses; returns the names removed."""
+    that no live process uses; returns the names removed. ``wait_young``: first wait until the
+    youngest such file is ``MIN_AGE_S`` old (a node stopping can create a port file in its last
+    moments: it opens the port of a peer already gone to say goodbye), instead of leaving it."""
     now, uid = time.time(), os.getuid()
     try:
         names = sorted(n for n in os.listdir(shm_dir) if n.startswith(PREFIXES))
     except OSError:
         return []
-    candidates = []
+    candidates, youngest = [], None
     for name in names:
         try:
             st = (shm_dir / name).stat()
         except OSError:
             continue
-        if st.st_uid == uid and st.st_ctime >= since and now - st.st_ctime >= MIN_AGE_S:
+        if st.st_uid != uid or st.st_ctime < since:
+            continue
+        if now - st.st_ctime >= MIN_AGE_S:
             candidates.append(name)
+        else:
+            youngest = st.st_ctime if youngest is None else max(youngest, st.st_ctime)
+    if wait_young and youngest is not None:
+        time.sleep(max(0.0, youngest + MIN_AGE_S - time.time()))
+        return clean_leftovers(since, shm_dir)
     if not candidates:
         return []
     used = in_use(shm_dir)
