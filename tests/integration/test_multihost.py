@@ -109,8 +109,9 @@ def test_physics_run_over_three_hosts_equals_the_single_host_run_with_and_withou
 
 
 @pytest.mark.skipif(netns.nft_available() is not None, reason=str(netns.nft_available()))
-def test_lossy_links_slow_the_lockstep_down_and_change_nothing(net: TestNet, tmp_path: Path, domain_id: int) -> None:
-    """Probes (no model compute): the wall time is the lockstep's round trips over the links."""
+def test_lossy_links_change_nothing_in_the_lockstep(net: TestNet, tmp_path: Path, domain_id: int) -> None:
+    """Probes (no model compute) over a link that drops 5 % of the run's datagrams: every step, once,
+    in order, as over a clean link."""
     scenario = write_scenario(tmp_path / "s.yaml", probe_scenario(2, end_time_s=4.0))
     layout = {1: ("clock",), 2: ("probe_1", "probe_2")}
     walls, logs = {}, {}
@@ -124,10 +125,10 @@ def test_lossy_links_slow_the_lockstep_down_and_change_nothing(net: TestNet, tmp
     seen, dropped = net.loss_counters()
     assert dropped > 0.02 * seen, (seen, dropped)
     assert logs[5] == logs[0] and [s for s, _, _ in logs[0][0]] == list(range(401))  # every step, once, in order
-    # A lost tick or acknowledgement stalls the whole lockstep until the next heartbeat (20 ms,
-    # setup/fastdds_network.xml) asks for the resend: with ~4 datagrams per step on the critical
-    # path, ~1 step in 5 stalls 10-20 ms, several times the clean step (~1-2 ms).
-    assert walls[5] > walls[0], walls
+    # A lost tick or acknowledgement stalls the lockstep until the next heartbeat (20 ms,
+    # setup/fastdds_network.xml) asks for the resend; with grant windows the 400 steps take a handful
+    # of round trips (~20 ms clean), so whether a loss lands on one is chance: the wall times are
+    # printed, not compared (a timing, and a coin toss)
     print(f"\nprobes over a link, 400 steps: wall {walls[0]:.2f} s clean, {walls[5]:.2f} s with 5 % loss "
           f"(x{walls[5] / walls[0]:.1f}; {dropped} of {seen} datagrams dropped)")
 

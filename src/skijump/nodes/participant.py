@@ -108,6 +108,7 @@ class LockstepNode(Completion, Node):
         self._records: dict[str, dict[int, Any]] = {}  # input name -> step -> its record (add_input, convert)
         self._output_types: list[str] = []  # message type of every output stream
         self._bundle_pub: Any = None  # created with the first output stream
+        self._data_pubs: list[Any] = []  # the (rclpy) publisher of every output stream's topic
         self._bundled: dict[str, dict[str, tuple[str, Callable[[Any, bytes], object]]]] = {}  # bundle topic -> topic -> (type, handler)
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
         self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
@@ -160,6 +161,7 @@ class LockstepNode(Completion, Node):
             self._bundle_pub = super().create_publisher(Bundle, bundle_of(topic), topics.DATA_QOS)
         pub = super().create_publisher(message_class(msgtype), topic, topics.DATA_QOS)
         self._output_types.append(msgtype)
+        self._data_pubs.append(pub)
         return RecordedPublisher(pub, topic, self.signer, self._pending)
 
     def publisher(self, stream: str) -> Any:
@@ -424,11 +426,14 @@ class LockstepNode(Completion, Node):
             # end: a node that works ahead, or one whose step was not final until it was told)
             if self._acked < gate.final_step:
                 self._acknowledge(gate.final_step, False)
-            # the process exits next: make sure the clock has the last acknowledgement (and the
-            # bundled readers the last bundle) first
-            for pub in (self._ack, self._bundle_pub):
+            # the process exits next: make sure the clock has the last acknowledgement, the bundled
+            # readers the last bundle and the direct readers the last outputs first (on a lossy link
+            # a sample lost just before its writer is gone is never sent again: the reader waits
+            # for it in vain), within one clock timeout in all (a dead reader never acknowledges)
+            deadline = time.monotonic() + self.scenario.clock.timeout_s
+            for pub in (self._ack, self._bundle_pub, *self._data_pubs):
                 if pub is not None:
-                    pub.wait_for_all_acked(Duration(seconds=self.scenario.clock.timeout_s))
+                    pub.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
             self.done = True
 
     def _acknowledge(self, step: int, end_run: bool) -> None:
