@@ -17,7 +17,7 @@ import pytest
 import yaml
 
 from skijump.errors import BagError
-from skijump.record.bag import BagWriter, check_chunks, open_bag, recover_bag
+from skijump.record.bag import BagWriter, _checksum_chunks, _one_by_one, check_chunks, open_bag, recover_bag
 from skijump.sim.scenario import scenario_text, validate_scenario
 from skijump.tools.inprocess import run_in_process
 
@@ -64,21 +64,32 @@ def digest(folder: Path) -> dict[str, str]:
 
 
 def test_the_fast_message_append_writes_the_bag_rosbags_writes(scenario, reference: Path, chunked: Path, tmp_path: Path) -> None:
-    # BagWriter packs a message record itself (skijump.record.bag._mcap_append) with rosbags'
-    # bookkeeping: the bag must be the one rosbags' own Writer.write makes of the same messages,
-    # file for file and byte for byte (chunks, indexes, statistics, metadata); chunks end by size too
+    # BagWriter packs a step's message records itself (skijump.record.bag._mcap_append) and closes
+    # its chunks itself (_close_chunk), with rosbags' bookkeeping: the bag must be the one rosbags'
+    # own Writer.write and close_chunk make of the same messages one by one (the CRC written after),
+    # file for file and byte for byte (chunks, indexes, statistics, metadata); chunks end by size
+    # too, within a step's batch
     def write(path: Path, fast: bool, copies: int) -> Path:
         with BagWriter(path, scenario_text(scenario)) as w:
             if not fast:
-                w._append = w._writer.write
+                w._append = _one_by_one(w._writer)
+                _checksum_chunks(w._writer.storage, fast=False)
+            step: list[tuple[str, int, bytes]] = []
             for k in range(copies):
                 for topic, t, data in messages(reference):
-                    if topic == "/clock" and t and (t // 10_000_000) % 10 == 0:
-                        w.flush()
-                    w.write_cdr(topic, t + k * 10**10, data)
+                    if topic == "/clock":  # a step's records, as the recorder writes them
+                        w.write_many(step)
+                        step = []
+                        if copies == 1 and t and (t // 10_000_000) % 10 == 0:
+                            w.flush()
+                    if fast:
+                        step.append((topic, t + k * 10**10, data))
+                    else:
+                        w.write_cdr(topic, t + k * 10**10, data)
+            w.write_many(step)
         return path
 
-    for copies in (1, 8):  # 8 runs' messages: a chunk fills past rosbags' 1 MiB between two flushes
+    for copies in (1, 8):  # 8 runs' messages (4.8 MB) unflushed: chunks end past rosbags' 1 MiB, within a step
         fast = write(tmp_path / "fast" / f"bag{copies}", True, copies)  # one name: the files name the bag
         slow = write(tmp_path / "slow" / f"bag{copies}", False, copies)
         names = sorted(p.name for p in fast.iterdir())

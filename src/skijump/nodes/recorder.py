@@ -149,26 +149,17 @@ class RecorderNode(LockstepNode):
         except OSError as exc:  # a full disk or an I/O error: the run cannot be recorded
             self.fail(f"cannot write the bag {self.bag.path}: {exc.strerror or exc} (at step {step})")
 
-    def _write(self, topic: str, time_ns: int, msg: Any, cdr: bytes | None = None) -> bytes:
-        """Record a message (and serve it live; a stream's without run id and tag) with its bytes
-        ``cdr`` if it came with them; returns its CDR bytes."""
-        if cdr is None:  # encoded here: the recorder's own messages, or a stream's in another encoder's bytes
-            cdr = to_cdr(msg._replace(run_id="", auth="") if getattr(msg, "run_id", "") else msg)
-        self.bag.write_cdr(topic, time_ns, cdr)
-        if self.live is not None:
-            self.live.log(topic, time_ns, cdr)
-        return cdr
-
     def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
-        write = self._write
-        for topic, msg in clock_messages(step, time_ns, self.scenario.sim.dt_s, final):
-            write(topic, time_ns, msg)
+        """Write step ``step``'s records in one batch (and serve them live): /clock, the tick, the
+        streams in the table's order (without run id and tag), the derived standard messages."""
+        records: list[tuple[str, int, bytes]] = [(topic, time_ns, to_cdr(msg))
+                                                 for topic, msg in clock_messages(step, time_ns, self.scenario.sim.dt_s, final)]
         for s in STREAMS:
             if not s.many:
                 msg = inputs[s.name]
                 cdr = self._cdr.pop((s.name, step), None)
                 if msg is not None:
-                    write(s.topic, stamp_ns(msg), msg, cdr)
+                    records.append((s.topic, stamp_ns(msg), _bag_cdr(msg, cdr)))
                 continue
             got = self.many[s.name].pop(step, [])
             head = inputs[PRODUCER[s.name].outputs[0].name]
@@ -176,10 +167,15 @@ class RecorderNode(LockstepNode):
             if len(got) > announced:  # more than announced: the surplus is someone else's
                 self.drop_foreign(s.topic, f"{len(got)} messages for step {step}, {announced} announced; "
                                            f"recorded the first {announced}")  # fmt: skip
-            for m, cdr in got[:announced]:
-                write(s.topic, stamp_ns(m), m, cdr)
+            records += [(s.topic, stamp_ns(m), _bag_cdr(m, cdr)) for m, cdr in got[:announced]]
         for topic, msg in self.scene.messages(step, inputs["carrier"], inputs["aircraft"], final):
-            publish_derived(self.derived_pubs[topic], topic, write(topic, time_ns, msg))
+            cdr = to_cdr(msg)
+            publish_derived(self.derived_pubs[topic], topic, cdr)
+            records.append((topic, time_ns, cdr))
+        self.bag.write_many(records)
+        if self.live is not None:
+            for topic, log_ns, cdr in records:
+                self.live.log(topic, log_ns, cdr)
         if final:
             self.on_close("done")
         elif step % FLUSH_STEPS == FLUSH_STEPS - 1:
@@ -190,6 +186,14 @@ class RecorderNode(LockstepNode):
         if self.live is not None:
             self.live.close()
             self.live = None
+
+
+def _bag_cdr(msg: Any, cdr: bytes | None) -> bytes:
+    """A stream message's bytes for the bag: ``cdr`` (cut from the bytes received, run id and tag
+    emptied), or the message encoded here without them (one in another encoder's bytes)."""
+    if cdr is not None:
+        return cdr
+    return to_cdr(msg._replace(run_id="", auth="") if getattr(msg, "run_id", "") else msg)
 
 
 def _live_from_env() -> LiveView | None:

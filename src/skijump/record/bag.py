@@ -31,9 +31,12 @@ from __future__ import annotations
 import shutil
 import struct
 import zlib
-from collections.abc import Iterator, Sequence
+from collections import defaultdict
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, partial
+from io import BytesIO
+from itertools import chain
 from pathlib import Path
 from typing import Any
 
@@ -100,7 +103,7 @@ class BagWriter:
             for topic, msgtype in (topics or RECORDED_TOPICS).items()
         }
         self.counts = dict.fromkeys(self._conns, 0)
-        self._append = _mcap_append(self._writer) or self._writer.write
+        self._append = _mcap_append(self._writer) or _one_by_one(self._writer)
         self._closed = False
 
     def write(self, topic: str, time_ns: int, cdr: bytes) -> bytes:
@@ -113,9 +116,17 @@ class BagWriter:
     def write_cdr(self, topic: str, time_ns: int, cdr: bytes) -> bytes:
         """Write bytes already in rosbags' encoding (:func:`skijump.record.messages.to_cdr`, or cut
         from such bytes) as they are; returns them."""
-        self._append(self._conns[topic], time_ns, cdr)
-        self.counts[topic] += 1
+        self.write_many(((topic, time_ns, cdr),))
         return cdr
+
+    def write_many(self, records: Iterable[tuple[str, int, bytes]]) -> None:
+        """Write (topic, log time ns, CDR bytes) records in order, as :meth:`write_cdr` one by one
+        would (a step's records in one call: the bookkeeping once, not per message)."""
+        conns, counts = self._conns, self.counts
+        batch = [(conns[topic], time_ns, cdr) for topic, time_ns, cdr in records]
+        for conn, _, _ in batch:
+            counts[conn.topic] += 1
+        self._append(batch)
 
     def write_message(self, topic: str, time_ns: int, msg: Any) -> bytes:
         """Write a flat tuple or a message of the type store (:func:`skijump.record.messages.to_cdr`;
@@ -198,12 +209,16 @@ def _jazzy_metadata(storage: Any) -> None:
     storage.close = close
 
 
-def _checksum_chunks(storage: Any) -> None:
+def _checksum_chunks(storage: Any, fast: bool = True) -> None:
     """Make an MCAP storage write each chunk's CRC-32 (rosbags writes 0, "no CRC"), so that a
-    damaged chunk is found by :func:`check_chunks` and refused by every reader."""
-    original = getattr(storage, "close_chunk", None)
-    if original is None:  # sqlite3
+    damaged chunk is found by :func:`check_chunks` and refused by every reader. An uncompressed
+    chunk is closed by :func:`_close_chunk` (``fast``); otherwise by rosbags, the CRC written after."""
+    if not hasattr(storage, "close_chunk"):  # sqlite3
         return
+    if fast and storage.compression == "":
+        storage.close_chunk = partial(_close_chunk, storage)
+        return
+    original = partial(type(storage).close_chunk, storage)
 
     def close_chunk() -> None:
         crc = zlib.crc32(storage.chunk.bio.getvalue())
@@ -217,35 +232,84 @@ def _checksum_chunks(storage: Any) -> None:
     storage.close_chunk = close_chunk
 
 
+def _close_chunk(storage: Any) -> None:
+    """rosbags' ``McapWriter.close_chunk`` for an uncompressed chunk, with its CRC-32: the chunk
+    record, its message indexes and its chunk index (kept for the summary) in the same bytes, each
+    record packed in one struct (rosbags writes a message index entry by entry: most of a flush)."""
+    chunk, bio = storage.chunk, storage.bio
+    data = chunk.bio.getvalue()
+    size, start, end = len(data), chunk.message_start_time, chunk.message_end_time
+    chunk_start = bio.tell()
+    bio.write(_CHUNK_HEAD.pack(_CHUNK, _CHUNK_HEAD.size - 9 + size, start, end, size, zlib.crc32(data), 0, size))
+    bio.write(data)
+    chunk_end = bio.tell()
+    offsets = []
+    for cid, msgs in chunk.msgs.items():
+        offsets.append((cid, bio.tell()))
+        n = len(msgs)
+        bio.write(struct.pack(f"<BQHI{2 * n}Q", _MESSAGE_INDEX, 2 + 4 + 16 * n, cid, 16 * n, *chain.from_iterable(msgs)))
+    index = BytesIO()  # the chunk index record's body: start, end, offset, length, message index offsets, sizes
+    index.write(struct.pack(f"<QQQQI{'HQ' * len(offsets)}QIQQ", start, end, chunk_start, chunk_end - chunk_start,
+                            10 * len(offsets), *chain.from_iterable(offsets), bio.tell() - chunk_end, 0, size, size))
+    storage.chunks.append(index)
+    storage.chunk = type(chunk)(2**63 - 1, 0, BytesIO(), defaultdict(list))
+
+
 def _mcap_append(writer: Any) -> Any:
-    """For an MCAP bag, a faster ``writer.write(connection, time_ns, data)``: the same bookkeeping
-    as rosbags' ``Writer.write`` and ``McapWriter.write`` (counts, time bounds, the chunk's message
-    index) and the same message record, packed in one struct (rosbags builds it field by field in
-    a BytesIO: 4.5 us a message, a third of the recorder's bag). None for sqlite3.
-    ``tests/unit/test_bag.py`` holds the bags written both ways byte for byte equal."""
+    """For an MCAP bag, a faster ``writer.write(connection, time_ns, data)`` for a batch of
+    (connection, time_ns, data): the same bookkeeping as rosbags' ``Writer.write`` and
+    ``McapWriter.write`` (counts, time bounds, the chunk's message index) and the same message
+    records, each packed in one struct (rosbags builds one field by field in a BytesIO: 4.5 us a
+    message, a third of the recorder's bag), the time bounds kept in locals over the batch.
+    None for sqlite3. ``tests/unit/test_bag.py`` holds the bags written both ways byte for byte equal."""
     storage = writer.storage
     if not hasattr(storage, "close_chunk") or writer.compression_mode.name != "NONE":
         return None
+    pack = _MESSAGE.pack
 
-    def append(conn: Any, time_ns: int, data: bytes) -> None:
-        if conn.id not in writer.counts:
-            writer.write(conn, time_ns, data)  # rosbags' own errors for a connection it does not hold
+    def append(batch: list[tuple[Any, int, bytes]]) -> None:
+        if not batch:
             return
-        writer.counts[conn.id] += 1
-        writer.min_timestamp = min(time_ns, writer.min_timestamp)
-        writer.max_timestamp = max(time_ns, writer.max_timestamp)
-        storage.message_start_time = min(time_ns, storage.message_start_time)
-        storage.message_end_time = max(time_ns, storage.message_end_time)
-        storage.channel_stats[conn.id] += 1
+        counts, stats = writer.counts, storage.channel_stats
+        for conn, time_ns, data in batch:
+            if conn.id not in counts:
+                writer.write(conn, time_ns, data)  # rosbags' own errors for a connection it does not hold
+        times = [time_ns for _, time_ns, _ in batch]
+        first, last = min(times), max(times)
+        writer.min_timestamp, writer.max_timestamp = min(first, writer.min_timestamp), max(last, writer.max_timestamp)
+        storage.message_start_time = min(first, storage.message_start_time)
+        storage.message_end_time = max(last, storage.message_end_time)
         chunk = storage.chunk
-        chunk.message_start_time = min(time_ns, chunk.message_start_time)
-        chunk.message_end_time = max(time_ns, chunk.message_end_time)
-        bio = chunk.bio
-        chunk.msgs[conn.id].append((time_ns, bio.tell()))
-        bio.write(_MESSAGE.pack(_MESSAGE_OP, _MESSAGE_FIELDS + len(data), conn.id, 0, time_ns, time_ns))
-        bio.write(data)
-        if bio.tell() > _CHUNK_LIMIT:
-            storage.close_chunk()
+        bio, index = chunk.bio, chunk.msgs
+        lo, hi = chunk.message_start_time, chunk.message_end_time  # the open chunk's bounds, in locals
+        for conn, time_ns, data in batch:
+            cid = conn.id
+            counts[cid] += 1
+            stats[cid] += 1
+            if time_ns < lo:
+                lo = time_ns
+            if time_ns > hi:
+                hi = time_ns
+            index[cid].append((time_ns, bio.tell()))
+            bio.write(pack(_MESSAGE_OP, _MESSAGE_FIELDS + len(data), cid, 0, time_ns, time_ns))
+            bio.write(data)
+            if bio.tell() > _CHUNK_LIMIT:
+                chunk.message_start_time, chunk.message_end_time = lo, hi
+                storage.close_chunk()
+                chunk = storage.chunk
+                bio, index = chunk.bio, chunk.msgs
+                lo, hi = chunk.message_start_time, chunk.message_end_time
+        chunk.message_start_time, chunk.message_end_time = lo, hi
+
+    return append
+
+
+def _one_by_one(writer: Any) -> Any:
+    """A batch written with rosbags' ``writer.write`` (sqlite3, or a compressed MCAP)."""
+
+    def append(batch: list[tuple[Any, int, bytes]]) -> None:
+        for conn, time_ns, data in batch:
+            writer.write(conn, time_ns, data)
 
     return append
 
@@ -253,7 +317,9 @@ def _mcap_append(writer: Any) -> Any:
 # MCAP (https://mcap.dev/spec): magic, then records (opcode u8, length u64, body); a chunk's body is
 # start u64, end u64, uncompressed size u64, CRC-32 u32, compression (u32 + text), records (u64 + bytes)
 _MAGIC = b"\x89MCAP0\r\n"
-_CHUNK, _FOOTER = 0x06, 0x02
+_CHUNK, _MESSAGE_INDEX, _FOOTER = 0x06, 0x07, 0x02
+# a chunk record up to its records: opcode, length, start, end, size, CRC-32, compression "" (u32 0), size again
+_CHUNK_HEAD = struct.Struct("<BQQQQIIQ")
 _CRC_AT = 1 + 8 + 24  # offset of the CRC from the start of a chunk record
 # a message record: opcode, length, then channel id u16, sequence u32, log and publish time u64, data
 _MESSAGE, _MESSAGE_OP, _MESSAGE_FIELDS = struct.Struct("<BQHIQQ"), 0x05, 2 + 4 + 8 + 8

@@ -22,7 +22,7 @@ from skijump.nodes.standard_msgs import SceneStream
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LiveView
-from skijump.record.messages import stamp_ns
+from skijump.record.messages import stamp_ns, to_cdr
 from skijump.record.steptable import STREAMS
 from skijump.sim.lockstep import dt_to_ns
 from skijump.sim.runner import RunResult, run
@@ -106,7 +106,9 @@ class PendingBag:
 
 def _write_step(bag: BagWriter, out: StepOutputs, scenario: Config, scene: SceneStream, live: LiveView | None) -> None:
     """Write (and serve) one step's messages."""
-    for topic, t_ns, msg in step_messages(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene):
-        cdr = bag.write_message(topic, t_ns, msg)
-        if live is not None:
+    records = [(topic, t_ns, to_cdr(msg)) for topic, t_ns, msg in
+               step_messages(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene)]
+    bag.write_many(records)
+    if live is not None:
+        for topic, t_ns, cdr in records:
             live.log(topic, t_ns, cdr)
