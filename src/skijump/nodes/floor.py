@@ -20,11 +20,11 @@ from typing import Any
 
 from skijump.nodes import topics
 from skijump.nodes.participant import LockstepNode
-from skijump.nodes.recorder import DERIVED_QOS, publish_derived
+from skijump.nodes.recorder import DERIVED_QOS, DerivedPublisher
 from skijump.nodes.runtime import node_spec, run_node
 from skijump.params import Config
 from skijump.record.codec import default, encode
-from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAM_OF_TOPIC, STREAMS, in_bundles, message_class
+from skijump.record.steptable import AT_FINAL, DERIVED, STAGES, STREAM, STREAM_OF_TOPIC, STREAMS, in_bundles
 from skijump.units import NS_PER_S
 
 
@@ -67,8 +67,8 @@ class FloorNode(LockstepNode):
         self.floor = GRAPH[kind]
         for input_name, topic, msgtype, on_final, bundled in self.floor.inputs:
             self.add_input(input_name, msgtype, topic, 0, on_final, bundled)
-        self.outputs = [(self.create_output(t, m) if t in STREAM_OF_TOPIC else self.create_publisher(message_class(m), t, qos),
-                         m, t) for t, m, qos in self.floor.outputs]
+        self.outputs = [(self.create_output(t, m) if t in STREAM_OF_TOPIC else DerivedPublisher(self, t), m, t)
+                        for t, m, _ in self.floor.outputs]
 
     def on_registered(self) -> None:
         if self.floor.ahead:
@@ -86,7 +86,7 @@ class FloorNode(LockstepNode):
             if topic in STREAM_OF_TOPIC:
                 pub.publish(msg)  # signed and encoded, as a node's output stream
             else:
-                publish_derived(pub, topic, encode(msg))
+                pub.publish(encode(msg))
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         if not final or self.floor.at_final:

@@ -29,6 +29,8 @@ import os
 from pathlib import Path
 from typing import Any
 
+from rclpy.event_handler import PublisherEventCallbacks
+
 from skijump.errors import ConfigError
 from skijump.models.states import EVENT_KINDS
 from skijump.nodes import topics
@@ -64,15 +66,28 @@ DERIVED_QOS = {
 
 
 # the derived topics of every step, published on the graph only while someone subscribes (as the
-# clock's /clock): a viewer that joins gets the next step's; the others (the scene, the static
-# transforms, the trace, a few a run) always, for a viewer that joins late
+# clock's /clock): a viewer that joins gets the steps from its match on; the others (the scene, the
+# static transforms, the trace, a few a run) always, for a viewer that joins late
 ON_DEMAND = frozenset({topics.TF, topics.CARRIER_ODOM, topics.AIRCRAFT_ODOM})
 
 
-def publish_derived(pub: Any, topic: str, cdr: bytes) -> None:
-    """Publish a derived standard message's CDR bytes (:data:`ON_DEMAND`: only to a subscriber)."""
-    if topic not in ON_DEMAND or pub.get_subscription_count():
-        pub.publish(cdr)
+class DerivedPublisher:
+    """The publisher of a derived standard topic (:data:`DERIVED_QOS`), which publishes CDR bytes;
+    one of :data:`ON_DEMAND` only while it has a subscriber, counted from the publisher's matched
+    events (no count asked of the middleware at every step)."""
+
+    def __init__(self, node: Any, topic: str) -> None:
+        self.always = topic not in ON_DEMAND
+        self.readers = 0
+        events = None if self.always else PublisherEventCallbacks(matched=self._matched)
+        self.pub = node.create_publisher(message_class(DERIVED[topic]), topic, DERIVED_QOS[topic], event_callbacks=events)
+
+    def _matched(self, info: Any) -> None:
+        self.readers = info.current_count
+
+    def publish(self, cdr: bytes) -> None:
+        if self.always or self.readers:
+            self.pub.publish(cdr)
 
 
 Clock, Tick = flat_type(CLOCK_TYPE), flat_type(TICK_TYPE)
@@ -104,8 +119,7 @@ class RecorderNode(LockstepNode):
         # many-stream's messages are held with theirs)
         self._cdr: dict[tuple[str, int], bytes | None] = {}
         self.scene = SceneStream(scenario, self._dt_ns)
-        self.derived_pubs = {topic: self.create_publisher(message_class(DERIVED[topic]), topic, qos)
-                             for topic, qos in DERIVED_QOS.items()}
+        self.derived_pubs = {topic: DerivedPublisher(self, topic) for topic in DERIVED_QOS}
         self.live = _live_from_env()
 
     def _receiver(self, name: str, topic: str) -> Any:
@@ -170,7 +184,7 @@ class RecorderNode(LockstepNode):
             records += [(s.topic, stamp_ns(m), _bag_cdr(m, cdr)) for m, cdr in got[:announced]]
         for topic, msg in self.scene.messages(step, inputs["carrier"], inputs["aircraft"], final):
             cdr = to_cdr(msg)
-            publish_derived(self.derived_pubs[topic], topic, cdr)
+            self.derived_pubs[topic].publish(cdr)
             records.append((topic, time_ns, cdr))
         self.bag.write_many(records)
         if self.live is not None:
