@@ -363,7 +363,9 @@ def test_holding_a_key_deflects_the_stick_and_releasing_it_returns_to_the_trim(
     tmp_path: Path, domain_id: int, terminal: Terminal
 ) -> None:
     path = scenario_file(tmp_path, "human_pilot", 5.0, ROUND_TRIM)
-    terminal.start(console("pilot", domain_id, "--stick-rate", "1.5"), console_env(domain_id, tmp_path))
+    # the test's presses come from a tmux command each, which a busy machine can delay by more than
+    # the default 0.12 s between repeats (the stick then springs back mid-hold): allow 0.5 s
+    terminal.start(console("pilot", domain_id, "--stick-rate", "1.5", "--key-repeat-gap", "0.5"), console_env(domain_id, tmp_path))
     proc, log = start_run(path, tmp_path / "run", domain_id)
     terminal.wait("the run with the pre-pull stick in use", lambda s: "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
     t_end = time.monotonic() + 0.8

@@ -15,6 +15,8 @@ from skijump import cli
         (["bench", "run", "--pairs", "21"], "argument --pairs: 21 is out of range; it must be in [1, 20]"),
         (["bench", "run", "--pairs", "two"], "argument --pairs: 'two' is not an integer"),
         (["bench", "run", "--domain-id", "233"], "argument --domain-id: 233 is out of range; ROS_DOMAIN_ID must be in [0, 232]"),
+        (["console", "pilot", "--key-repeat-gap", "0.01"], "argument --key-repeat-gap: 0.01 is out of range (0.02, 1.0]"),
+        (["console", "pilot", "--key-repeat-gap", "soon"], "argument --key-repeat-gap: 'soon' is not a number"),
     ],
 )
 def test_an_out_of_range_option_is_refused_by_name(argv, message, capsys):

@@ -61,6 +61,9 @@ def add_console_arguments(parser: argparse.ArgumentParser) -> None:
     pilot.add_argument("--key-repeat-delay", type=_fraction(0.05, 2.0, False), default=0.55, metavar="S",
                        help="seconds a lone key press counts as held, to bridge the terminal's auto-repeat delay, "
                        "in (0.05, 2] (default 0.55)")
+    pilot.add_argument("--key-repeat-gap", type=_fraction(0.02, 1.0, False), default=0.12, metavar="S",
+                       help="seconds without a repeat after which a held key counts as released, in (0.02, 1] "
+                       "(default 0.12; raise it when repeats come late or in bunches: a remote terminal, a busy machine)")
     pilot.add_argument("--throttle-step", type=_fraction(0.0, 1.0, False), default=0.05, metavar="S",
                        help="throttle change per key press (default 0.05)")
 

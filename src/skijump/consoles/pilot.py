@@ -67,7 +67,8 @@ class PilotConsole(Console):
         self.mapping = JoyMapping(axis_pitch=args.axis_pitch, axis_roll=args.axis_roll, axis_throttle=args.axis_throttle,
                                   invert_pitch=args.invert_pitch, invert_roll=args.invert_roll,
                                   invert_throttle=args.invert_throttle, dead_zone=args.dead_zone)
-        self.stick = KeyboardStick(args.stick_rate, args.stick_step, args.throttle_step, args.key_repeat_delay)
+        self.stick = KeyboardStick(args.stick_rate, args.stick_step, args.throttle_step, args.key_repeat_delay,
+                                   args.key_repeat_gap)
         self.aircraft = self.deck = self.in_use = None
         self.joy_count = 0
         self.last_source = "-"
