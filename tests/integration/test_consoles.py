@@ -261,7 +261,9 @@ ROUND_TRIM = [("pilot.pre_pull_stick", -0.6)]
 
 
 def test_key_press_and_joy_message_move_the_stick_and_the_aircraft(tmp_path: Path, domain_id: int, terminal: Terminal) -> None:
-    path = scenario_file(tmp_path, "human_pilot", 5.0, ROUND_TRIM)
+    # 7 s paced: the key presses, 1.2 s, then the joystick, with room for a busy machine's delays
+    # (at 5 s a busy host once let the run end before 1.2 s of sim had followed the key input)
+    path = scenario_file(tmp_path, "human_pilot", 7.0, ROUND_TRIM)
     terminal.start(console("pilot", domain_id, "--dead-zone", "0.1", "--axis-pitch", "1"), console_env(domain_id, tmp_path))
     joy = subprocess.Popen([sys.executable, "-c", JOY_DRIVER, "0.0", "0.73"], env=env_for(domain_id), text=True,
                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
