@@ -18,7 +18,6 @@ import argparse
 from dataclasses import dataclass
 from typing import Any
 
-from skijump.nodes import topics
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.recorder import DERIVED_QOS, DerivedPublisher
 from skijump.nodes.runtime import node_spec, run_node
@@ -34,13 +33,13 @@ class FloorStage:
 
     ``inputs``: (stream name, topic, message type, awaited at the final tick, taken from bundles:
     :func:`~skijump.record.steptable.in_bundles`); ``outputs``: (topic,
-    message type, QoS) published each step. ``ahead``: outputs of step k+1 on tick k (and step 0
+    message type) published each step, with the real node's QoS. ``ahead``: outputs of step k+1 on tick k (and step 0
     right after registering, none on the final tick) instead of step k on tick k (none on the
     final tick either, except with ``at_final``: the recorder's). Outputs that are streams go out in
     bundles too (the recorder's derived messages do not)."""
 
     inputs: tuple[tuple[str, str, str, bool, bool], ...] = ()
-    outputs: tuple[tuple[str, str, Any], ...] = ()
+    outputs: tuple[tuple[str, str], ...] = ()
     ahead: bool = False
     at_final: bool = False
 
@@ -53,11 +52,11 @@ class FloorStage:
 GRAPH: dict[str, FloorStage] = {
     "probe": FloorStage(),
     **{st.node: FloorStage(inputs=tuple((n, STREAM[n].topic, STREAM[n].msgtype, False, in_bundles(n, False)) for n in st.inputs),
-                      outputs=tuple((s.topic, s.msgtype, topics.DATA_QOS) for s in st.outputs if not s.many),
+                      outputs=tuple((s.topic, s.msgtype) for s in st.outputs if not s.many),
                       ahead=bool(st.lead) or not st.inputs) for st in STAGES},
     "recorder": FloorStage(inputs=tuple((s.name, s.topic, s.msgtype, s.name in AT_FINAL, in_bundles(s.name, True))
                                         for s in STREAMS if not s.many),
-                      outputs=tuple((t, DERIVED[t], q) for t, q in DERIVED_QOS.items()), at_final=True),
+                      outputs=tuple((t, DERIVED[t]) for t in DERIVED_QOS), at_final=True),
 }
 
 
@@ -68,7 +67,7 @@ class FloorNode(LockstepNode):
         for input_name, topic, msgtype, on_final, bundled in self.floor.inputs:
             self.add_input(input_name, msgtype, topic, 0, on_final, bundled)
         self.outputs = [(self.create_output(t, m) if t in STREAM_OF_TOPIC else DerivedPublisher(self, t), m, t)
-                        for t, m, _ in self.floor.outputs]
+                        for t, m in self.floor.outputs]
 
     def on_registered(self) -> None:
         if self.floor.ahead:

@@ -188,8 +188,7 @@ class RecorderNode(LockstepNode):
             records.append((topic, time_ns, cdr))
         self.bag.write_many(records)
         if self.live is not None:
-            for topic, log_ns, cdr in records:
-                self.live.log(topic, log_ns, cdr)
+            self.live.log_many(records)
         if final:
             self.on_close("done")
         elif step % FLUSH_STEPS == FLUSH_STEPS - 1:

@@ -65,6 +65,11 @@ class LiveView:
         if channel is not None:
             channel.log(cdr, log_time=time_ns)
 
+    def log_many(self, records: list[tuple[str, int, bytes]]) -> None:
+        """:meth:`log` each (topic, log time ns, CDR bytes) record in order (a step's, as the bag has them)."""
+        for topic, time_ns, cdr in records:
+            self.log(topic, time_ns, cdr)
+
     def close(self) -> None:
         self._server.stop()
 

@@ -110,5 +110,4 @@ def _write_step(bag: BagWriter, out: StepOutputs, scenario: Config, scene: Scene
                step_messages(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene)]
     bag.write_many(records)
     if live is not None:
-        for topic, t_ns, cdr in records:
-            live.log(topic, t_ns, cdr)
+        live.log_many(records)
