@@ -120,6 +120,18 @@ def matrix_to_quat(R: Vec) -> Vec:
     return -q if q[0] < 0 else q
 
 
+def euler_quaternion(phi: float, theta: float, psi: float) -> tuple[float, float, float, float]:
+    """(x, y, z, w), w >= 0, of the rotation ``Rz(psi) Ry(theta) Rx(phi)`` (z-y-x Euler angles, rad):
+    the product of the three half-angle quaternions, in plain floats (the messages of a step need
+    three: numpy's per-call cost is most of a small rotation's). Equal, to rounding, to
+    :func:`matrix_to_quat` of :func:`euler_to_matrix`."""
+    cf, sf = math.cos(0.5 * phi), math.sin(0.5 * phi)
+    ct, st = math.cos(0.5 * theta), math.sin(0.5 * theta)
+    cp, sp = math.cos(0.5 * psi), math.sin(0.5 * psi)
+    q = (sf * ct * cp - cf * st * sp, cf * st * cp + sf * ct * sp, cf * ct * sp - sf * st * cp, cf * ct * cp + sf * st * sp)
+    return q if q[3] >= 0.0 else (-q[0], -q[1], -q[2], -q[3])
+
+
 @kernel
 def quat_rows(q0: float, q1: float, q2: float, q3: float) -> tuple[float, ...]:
     """Rotation matrix (row-major, 9 values) of the quaternion (w, x, y, z), taken as unit."""

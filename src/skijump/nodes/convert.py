@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from skijump.errors import LockstepError
-from skijump.models.frames import euler_to_matrix, matrix_to_quat
+from skijump.models.frames import euler_quaternion, euler_to_matrix
 from skijump.models.states import (
     LAUNCH_ACTIONS,
     PHASES,
@@ -86,10 +86,9 @@ def _span(cls: Any, first: str, last: str) -> slice:
     return field_span(cls.__msgtype__, first, last)
 
 
-def _quat(R: np.ndarray) -> list[float]:
-    """(x, y, z, w) of a rotation matrix's unit quaternion (for display tools; models use the Euler angles)."""
-    w, x, y, z = matrix_to_quat(R)
-    return [float(x), float(y), float(z), float(w)]
+def _floats(v: Any) -> Any:
+    """A vector's components as floats: a view's tuple as it is, a record's array as a list."""
+    return v if type(v) is tuple else v.tolist()
 
 
 # -- carrier ----------------------------------------------------------------------------------------
@@ -97,8 +96,11 @@ _DECK = _span(DeckState, "position_x", "angular_acceleration_z")  # the 25 float
 
 
 def carrier_to_msg(c: CarrierState, step: int) -> Any:
+    """The orientation is the quaternion of the Euler angles (x, y, z, w; as /tf's): for display
+    tools, the models use the angles."""
+    euler = c.euler.tolist()
     return DeckState._make((*stamp(c.t), "world", step, *c.position_I.tolist(), *c.velocity_I.tolist(),
-                            *c.acceleration_I.tolist(), *_quat(c.R_IS), *c.euler.tolist(), *c.euler_rate.tolist(),
+                            *c.acceleration_I.tolist(), *euler_quaternion(*euler), *euler, *c.euler_rate.tolist(),
                             *c.omega_S.tolist(), *c.omega_dot_S.tolist(), "", ""))
 
 
@@ -123,10 +125,10 @@ def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierS
     such a small product's)."""
     tx, ty, tz = total = w.total_I.tolist()
     (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = carrier.R_IS.tolist()
-    vx, vy, vz = carrier.velocity_I.tolist()
+    vx, vy, vz = _floats(carrier.velocity_I)
     comps = w.components_I
     parts = [x for name in WIND_FIELDS for x in (comps[name].tolist() if name in comps else _NO_WIND)]
-    return Wind._make((*stamp(w.t), "world", step, *point_I.tolist(), *total,
+    return Wind._make((*stamp(w.t), "world", step, *_floats(point_I), *total,
                        a0 * tx + b0 * ty + c0 * tz, a1 * tx + b1 * ty + c1 * tz, a2 * tx + b2 * ty + c2 * tz, *parts,
                        math.sqrt((vx - tx) ** 2 + (vy - ty) ** 2 + (vz - tz) ** 2), "", ""))
 
@@ -214,6 +216,65 @@ def lso_status_from_msg(m: Any, t: float) -> LsoStatus:
     return LsoStatus(t, bool(m.go), m.reason, *m[_LSO])
 
 
+# -- what a node's stepper is given -------------------------------------------------------------------
+# A stage whose models read an input's vectors only component by component (``float(v[i])``) or copy
+# them into arrays of their own is given that input as a view: the record with tuples of the
+# message's floats in place of arrays, without the parts no model of the stage reads. The same
+# values (float64 to float64) with fewer objects built a step: numpy's per-call cost is most of such
+# a small conversion's (docs/performance.md). tests/unit/test_convert.py runs each stepper on the
+# views and on the records side by side and compares the outputs bit for bit.
+_AIRCRAFT_VECTORS = tuple(slice(_AIRCRAFT.start + 3 * i, _AIRCRAFT.start + 3 * i + 3) for i in range(7))
+_DECK_VECTORS = tuple(slice(_DECK.start + i, _DECK.start + i + 3) for i in (0, 3, 6, 13, 16, 19, 22))  # as carrier_from_msg's
+
+
+def aircraft_view(m: Any, t: float) -> AircraftState:
+    """The aircraft state of an AircraftState message, its vectors tuples."""
+    a, b, c, d, e, f, g = _AIRCRAFT_VECTORS
+    return AircraftState._make((t, _name(PHASES, m[_AIRCRAFT_PHASE], "AircraftState.phase"), m[a], m[b], m[c], m[d],
+                                m[e], m[f], m[g], *m[_AIRCRAFT_SCALARS]))
+
+
+def carrier_view(m: Any, t: float) -> CarrierState:
+    """The carrier state of a DeckState message, its vectors tuples (``R_IS`` the array)."""
+    a, b, c, d, e, f, g = _DECK_VECTORS
+    euler = m[d]
+    return CarrierState._make((t, m[a], m[b], m[c], euler, m[e], m[f], m[g], euler_to_matrix(*euler)))
+
+
+def carrier_samples(m: Any, t: float) -> CarrierState:
+    """The carrier state of a DeckState message as the LSO samples it: vectors tuples, no ``R_IS`` (None)."""
+    a, b, c, d, e, f, g = _DECK_VECTORS
+    return CarrierState._make((t, m[a], m[b], m[c], m[d], m[e], m[f], m[g], None))
+
+
+def as_message(m: Any, t: float) -> Any:
+    """The message itself, for a stage that reads only fields it has under the record's names (the
+    aircraft reads a pilot input's stick and throttle)."""
+    return m
+
+
+def wind_total(m: Any, t: float) -> WindSample:
+    """The wind of a Wind message without its components (only the total is read)."""
+    return WindSample(t, np.array(m[_WIND_TOTAL]))
+
+
+# (stage, stream) -> the view that stage's stepper is given of the stream (the others: FROM_MSG):
+# the aircraft state is read by component (pilot, LSO) or copied (airwake), as is the carrier state
+# by the LSO (not its rotation matrix) and the airwake (which copies R_IS); the aircraft reads only
+# the total wind and the pilot's stick and throttle (and hands the carrier state's arrays to its
+# compiled core)
+VIEWS: dict[tuple[str, str], Callable[[Any, float], Any]] = {
+    ("airwake", "aircraft"): aircraft_view, ("pilot", "aircraft"): aircraft_view, ("lso", "aircraft"): aircraft_view,
+    ("airwake", "carrier"): carrier_view, ("lso", "carrier"): carrier_samples,
+    ("aircraft", "wind"): wind_total, ("aircraft", "pilot"): as_message,
+}
+
+
+def stage_input(stage: str, stream: str) -> Callable[[Any, float], Any]:
+    """The conversion of ``stream``'s messages into what ``stage``'s stepper is given."""
+    return VIEWS.get((stage, stream), FROM_MSG[stream])
+
+
 # -- by stream (skijump.record.steptable) ---------------------------------------------------------------
 # stream name -> message of one record of step k; ``data`` is the step's other records by stream name
 # (the wind message carries the point and deck it was sampled for; the aircraft state announces its events)
@@ -237,6 +298,12 @@ FROM_MSG: dict[str, Callable[[Any, float], Any]] = {
     "gear": gear_from_msg,
     "lso_status": lso_status_from_msg,
 }
+
+
+def step_data(outputs: tuple[Stream, ...], values: Any, inputs: Mapping[str, Any]) -> dict[str, Any]:
+    """A stage's records of a step by stream name, for :func:`stream_messages`: its inputs (as its
+    stepper was given them) and its outputs (the stepper's result: one value, or a tuple)."""
+    return {**inputs, **dict(zip((s.name for s in outputs), values if len(outputs) > 1 else (values,), strict=True))}
 
 
 def stream_messages(stream: Stream, value: Any, step: int, data: Mapping[str, Any]) -> list[Any]:

@@ -36,13 +36,13 @@ from skijump_interfaces.srv import Register
 from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
-from skijump.nodes.convert import FROM_MSG, enum_problem, stream_messages
+from skijump.nodes.convert import enum_problem, stage_input, step_data, stream_messages
 from skijump.nodes.priority import on_critical_path, scheduling, use_normal, use_realtime
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, node_spec, peak_rss_mb, process_cpu_s
 from skijump.params import Config
 from skijump.record.bundle import MalformedBundle, pack, unpack
 from skijump.record.codec import MalformedMessage, decode, default, encode, flat_type
-from skijump.record.steptable import BUNDLE_TYPE, STREAM, STREAM_OF_TOPIC, Stage, bundle_of, in_bundles, message_class, stage
+from skijump.record.steptable import BUNDLE_TYPE, STREAM, Stage, bundle_of, in_bundles, message_class, stage
 from skijump.sim.lockstep import Foreign, StepGate, ack_due, dt_to_ns, step_count
 from skijump.sim.scenario import scenario_text
 from skijump.units import NS_PER_S
@@ -106,6 +106,7 @@ class LockstepNode(Completion, Node):
         self._data_inputs: list[tuple[str, str]] = []  # (topic, message type) of every data input
         self._pending: list[tuple[str, bytes]] = []  # (topic, CDR) published since the last bundle
         self._records: dict[str, dict[int, Any]] = {}  # input name -> step -> its record (add_input, convert)
+        self._converters: list[tuple[str, Callable[[Any, float], Any]]] = []  # (message type, its input's conversion)
         self._output_types: list[str] = []  # message type of every output stream
         self._bundle_pub: Any = None  # created with the first output stream
         self._data_pubs: list[Any] = []  # the (rclpy) publisher of every output stream's topic
@@ -150,7 +151,7 @@ class LockstepNode(Completion, Node):
         self.stage = stage(kind)
         for name in self.stage.inputs:
             self.add_input(name, STREAM[name].msgtype, STREAM[name].topic, bundled=in_bundles(name, recorder=False),
-                           convert=True)
+                           convert=stage_input(kind, name))
         self._outputs = {s.name: self.create_output(s.topic, s.msgtype) for s in self.stage.outputs}
         self._publish_order = [(s, self._outputs[s.name]) for s in sorted(self.stage.outputs, key=lambda s: not s.many)]
         return self.stage
@@ -178,29 +179,34 @@ class LockstepNode(Completion, Node):
         messages of step ``step``; ``data`` holds the step's other records (the inputs). The
         many-streams go out first, so that a reader holds them when the message announcing their
         number arrives."""
-        outs = self.stage.outputs
-        data = {**data, **dict(zip((s.name for s in outs), values if len(outs) > 1 else (values,), strict=True))}
+        data = step_data(self.stage.outputs, values, data)
         for s, pub in self._publish_order:
             for m in stream_messages(s, data[s.name], step, data):
                 pub.publish(m)
 
     def add_input(self, name: str, msgtype: str, topic: str, lag: int = 0, on_final: bool = False,
-                  bundled: bool = False, convert: bool = False) -> None:
+                  bundled: bool = False, convert: Callable[[Any, float], Any] | None = None) -> None:
         """Require, for step k, the message (of type ``msgtype``, "package/msg/Name") on ``topic``
         whose ``step`` field is k - lag (at the final step only if ``on_final``); ``bundled``: take
-        it from its producer's bundles instead of the topic; ``convert``: also convert it to its
-        model record (``FROM_MSG``, at its step's sim time) as it arrives, for
-        :meth:`stage_inputs`: the inputs that come first are converted while the step still waits
-        for the others, not after the last (docs/performance.md)."""
+        it from its producer's bundles instead of the topic; ``convert``: also convert it with this
+        function (message, its step's sim time -> the stepper's input:
+        :func:`~skijump.nodes.convert.stage_input`) as it arrives, for :meth:`stage_inputs`: the
+        inputs that come first are converted while the step still waits for the others, not after
+        the last (docs/performance.md)."""
         self.gate.declare(name, lag, on_final)
-        records = self._records.setdefault(name, {}) if convert else None
+        if convert is None:
+            def on_msg(msg: Any, data: bytes) -> None:
+                if self.accept_input(name, topic, msg, data):
+                    self._run_ready()
+        else:
+            records, to_record = self._records.setdefault(name, {}), convert
+            self._converters.append((msgtype, convert))
 
-        def on_msg(msg: Any, data: bytes) -> None:
-            if self.accept_input(name, topic, msg, data):
-                if records is not None:
+            def on_msg(msg: Any, data: bytes) -> None:
+                if self.accept_input(name, topic, msg, data):
                     step = int(msg.step)
-                    records[step] = FROM_MSG[name](msg, self.step_time(step))
-                self._run_ready()
+                    records[step] = to_record(msg, self.step_time(step))
+                    self._run_ready()
 
         (self.subscribe_bundled if bundled else self.subscribe_raw)(topic, msgtype, on_msg)
 
@@ -351,12 +357,12 @@ class LockstepNode(Completion, Node):
     def warm_up(self) -> None:
         """Decode and convert a default message of every data input, and encode one of every
         output, once before the run: numba loads a converter's compiled code on its first call
-        (0.2 s in the recorder), which would otherwise delay the run's first step."""
-        for topic, msgtype in self._data_inputs:
-            msg = decode(encode(default(msgtype)), msgtype)
-            name = STREAM_OF_TOPIC.get(topic)
-            if name in FROM_MSG:
-                FROM_MSG[name](msg, 0.0)
+        (the carrier's rotation matrix; ~0.4 s, the first compiled call of a process), which would
+        otherwise delay the run's first step."""
+        for _topic, msgtype in self._data_inputs:
+            decode(encode(default(msgtype)), msgtype)
+        for msgtype, convert in self._converters:
+            convert(default(msgtype), 0.0)
         for msgtype in self._output_types:
             encode(default(msgtype))
 

@@ -35,6 +35,7 @@ import math
 from typing import Any
 
 from skijump.models.deck import Deck
+from skijump.models.frames import euler_quaternion
 from skijump.nodes import topics
 from skijump.params import Config, Number, Section, load_data_file
 from skijump.record.codec import default, field_span, flat_type
@@ -84,25 +85,18 @@ def static_transforms(t_ns: int) -> Any:
 
 # the inertial motion of S and of B in the step's DeckState and AircraftState messages (flat tuples),
 # by position: position in I (m), z-y-x Euler angles relative to I (rad), velocity in I (m/s),
-# angular velocity in the frame itself (rad/s)
-def _motion_fields(msgtype: str, position: str, euler: str, velocity: str, omega: str) -> tuple[slice, ...]:
-    return tuple(field_span(msgtype, f + "_x", f + "_z") for f in (position, euler, velocity, omega))
+# angular velocity in the frame itself (rad/s), and the orientation (x, y, z, w) where the message
+# has one (the DeckState's: the quaternion of its Euler angles, as computed here)
+def _motion_fields(msgtype: str, position: str, euler: str, velocity: str, omega: str,
+                   orientation: str | None = None) -> tuple[slice | None, ...]:
+    spans = tuple(field_span(msgtype, f + "_x", f + "_z") for f in (position, euler, velocity, omega))
+    return (*spans, field_span(msgtype, orientation + "_x", orientation + "_w") if orientation else None)
 
 
-_DECK = _motion_fields("skijump_interfaces/msg/DeckState", "position", "euler", "velocity", "angular_velocity")
+_DECK = _motion_fields("skijump_interfaces/msg/DeckState", "position", "euler", "velocity", "angular_velocity",
+                       "orientation")
 _BODY = _motion_fields("skijump_interfaces/msg/AircraftState", "position_inertial", "euler_inertial",
                        "velocity_inertial", "angular_velocity")
-
-
-def euler_quaternion(phi: float, theta: float, psi: float) -> tuple[float, float, float, float]:
-    """(x, y, z, w), w >= 0, of the rotation ``Rz(psi) Ry(theta) Rx(phi)`` (z-y-x Euler angles, rad):
-    the product of the three half-angle quaternions, in plain floats (a step's standard messages
-    need two; numpy's per-call cost is most of a small rotation's)."""
-    cf, sf = math.cos(0.5 * phi), math.sin(0.5 * phi)
-    ct, st = math.cos(0.5 * theta), math.sin(0.5 * theta)
-    cp, sp = math.cos(0.5 * psi), math.sin(0.5 * psi)
-    q = (sf * ct * cp - cf * st * sp, cf * st * cp + sf * ct * sp, cf * ct * sp - sf * st * cp, cf * ct * cp + sf * st * sp)
-    return q if q[3] >= 0.0 else (-q[0], -q[1], -q[2], -q[3])
 
 
 def to_frame(q: tuple[float, float, float, float], v: Any) -> tuple[float, float, float]:
@@ -121,10 +115,10 @@ class Pose:
 
     __slots__ = ("omega", "position", "q", "velocity")
 
-    def __init__(self, msg: Any, fields: tuple[slice, ...]) -> None:
-        pos, euler, vel, omega = fields
+    def __init__(self, msg: Any, fields: tuple[slice | None, ...]) -> None:
+        pos, euler, vel, omega, orientation = fields
         self.position, self.velocity, self.omega = msg[pos], msg[vel], msg[omega]
-        self.q = euler_quaternion(*msg[euler])
+        self.q = msg[orientation] if orientation is not None else euler_quaternion(*msg[euler])
 
 
 def transform(t_ns: int, parent: str, child: str, origin: Any, q_xyzw: Any) -> Any:
@@ -229,6 +223,9 @@ class SceneStream:
         self.trace_steps = max(1, round(TRACE_PERIOD_S * NS_PER_S / dt_ns))
         self.dt_ns = dt_ns
         self.trace: list[Any] = []  # built once each: a run's trace messages repeat every earlier point
+        # step 0's markers, built here: the deck's surface comes from its compiled functions, whose
+        # first call in a process loads numba (~0.4 s), which would otherwise fall in the run
+        self.markers = scene_markers(0, self.deck, *self.sizes)
 
     def messages(self, step: int, deck_state: Any, aircraft_state: Any, final: bool) -> list[tuple[str, Any]]:
         """The standard messages of step ``step`` from its DeckState and AircraftState messages
@@ -236,7 +233,7 @@ class SceneStream:
         t_ns = step * self.dt_ns
         out: list[tuple[str, Any]] = []
         if step == 0:
-            out += [(topics.TF_STATIC, static_transforms(t_ns)), (topics.SCENE, scene_markers(t_ns, self.deck, *self.sizes))]
+            out += [(topics.TF_STATIC, static_transforms(t_ns)), (topics.SCENE, self.markers)]
         carrier, aircraft = carrier_pose(deck_state), aircraft_pose(aircraft_state)
         out += [(topics.TF, poses(t_ns, carrier, aircraft)), (topics.CARRIER_ODOM, odometry(t_ns, CARRIER, carrier)),
                 (topics.AIRCRAFT_ODOM, odometry(t_ns, BODY, aircraft))]
