@@ -359,3 +359,43 @@ def test_an_independent_reader_decodes_the_bag_with_the_expected_counts(run):
     for m in b.messages():
         seen[m.topic] += 1
     assert seen == want
+
+
+def test_figures_drawn_in_two_processes_are_those_drawn_in_one(run, tmp_path, monkeypatch):
+    # draw_split draws every other figure in a forked child: the same files, in the same order, as
+    # one process draws them, written by either process or held in memory and written later
+    from skijump.tools import figures
+
+    H, events = run[1].histories, run[1].events
+    one = tmp_path / "one"
+    paths_one = figures.plot_run(H, events, "x", one, out=figures.Output(processes=1))
+    forks: list[int] = []
+    real_fork = figures.os.fork
+    monkeypatch.setattr(figures.os, "fork", lambda: forks.append(1) or real_fork())
+    two, held = tmp_path / "two", figures.Output(held=[])
+    paths_two = figures.plot_run(H, events, "x", two)
+    paths_held = figures.plot_run(H, events, "x", tmp_path / "held", out=held)
+    assert forks == [1, 1]  # both drawn in two processes
+    assert [p.name for p in paths_one] == [p.name for p in paths_two] == [p.name for p in paths_held]
+    assert [p.name for p, _ in held.held or ()] == [p.name for p in paths_one]  # held in the figures' order
+    for p, (_, data) in zip(paths_one, held.held or (), strict=True):
+        assert p.read_bytes() == (two / p.name).read_bytes() == data, p.name
+    assert not list((tmp_path / "held").glob("*.png"))  # held: nothing written yet
+
+
+def test_a_figure_that_fails_in_the_second_process_is_named(tmp_path):
+    from functools import partial
+
+    from skijump.errors import SkijumpError
+    from skijump.tools import figures
+
+    def draw(path: Path, fail: bool = False) -> Path:
+        if fail:
+            raise ValueError("no such series")
+        path.write_bytes(b"drawn")
+        return path
+
+    draws = [partial(draw, tmp_path / "a"), partial(draw, tmp_path / "b", True), partial(draw, tmp_path / "c")]
+    with pytest.raises(SkijumpError, match="second process failed: ValueError: no such series"):
+        figures.draw_split(draws, figures.Output())
+    assert (tmp_path / "a").read_bytes() == (tmp_path / "c").read_bytes() == b"drawn"  # this process's are drawn

@@ -128,7 +128,7 @@ def test_the_tandem_takes_off_and_every_leg_is_recorded_by_name(tandem, tmp_path
         return real(path, out, title, ylabel, t, series, events, t0)
 
     monkeypatch.setattr(figures, "_time_figure", record)
-    figures.plot_run(H, r.events, "tandem", tmp_path)
+    figures.plot_run(H, r.events, "tandem", tmp_path, out=figures.Output(processes=1))  # all drawn here, seen
     labels = [g.replace("_", " ") + " gear" for g in LEGS]
     assert drawn["fig12_gear_strokes"] == drawn["fig13_tyre_compressions"] == labels
 

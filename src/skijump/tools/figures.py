@@ -25,8 +25,12 @@ from __future__ import annotations
 
 import io
 import math
+import os
+import pickle
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import matplotlib
@@ -35,6 +39,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from skijump.errors import SkijumpError
 from skijump.models.states import Event
 from skijump.sim.histories import leg_names
 from skijump.tools.trough import first_trough
@@ -56,6 +61,7 @@ class Output:
     fmt: str = "png"
     dpi: int = DEFAULT_DPI
     held: list[tuple[Path, bytes]] | None = None
+    processes: int = 2  # 2: every other figure of a set drawn in a forked child (draw_split); 1: here
 
     def path(self, out_dir: Path, stem: str) -> Path:
         return out_dir / f"{stem}.{self.fmt}"
@@ -83,6 +89,50 @@ def _save(fig, path: Path, out: Output) -> Path:
         out.held.append((path, buf.getvalue()))
     plt.close(fig)
     return path
+
+
+def draw_split(draws: list[partial[Path]], out: Output) -> list[Path]:
+    """Draw figures (each a call that draws and saves one, its first argument the file's path),
+    every other one in a forked child on the other core: drawing is single-threaded CPU work,
+    ~0.17 s a figure. The child writes its files (or, with ``out.held``, sends their bytes back to
+    be held here, in the figures' order); a figure is the same file drawn in either process. This
+    process draws them all with ``out.processes`` 1, on one core, or when it runs other threads (a
+    fork copies only the calling thread). Returns the paths, in order."""
+    paths = [d.args[0] for d in draws]
+    if out.processes < 2 or len(draws) < 2 or len(os.sched_getaffinity(0)) < 2 or threading.active_count() > 1:
+        for draw in draws:
+            draw()
+        return paths
+    first = len(out.held) if out.held is not None else 0
+    read_fd, write_fd = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: the odd figures; its report on the pipe, then exit without clean-up
+        os.close(read_fd)
+        code = 0
+        try:
+            for draw in draws[1::2]:
+                draw()
+            report: object = out.held[first:] if out.held is not None else []
+        except BaseException as exc:  # named, for the parent to raise
+            report, code = f"{type(exc).__name__}: {exc}", 1
+        with os.fdopen(write_fd, "wb") as pipe:
+            pickle.dump(report, pipe)
+        os._exit(code)
+    os.close(write_fd)
+    try:
+        for draw in draws[0::2]:
+            draw()
+    finally:
+        with os.fdopen(read_fd, "rb") as pipe:
+            data = pipe.read()
+        os.waitpid(pid, 0)
+    report = pickle.loads(data) if data else "it ended without a report"
+    if isinstance(report, str):
+        raise SkijumpError(f"drawing figures in a second process failed: {report}")
+    if out.held is not None:  # in the figures' order: this process's and the child's alternately
+        mine, theirs = out.held[first:], list(report)
+        out.held[first:] = [(mine if i % 2 == 0 else theirs)[i // 2] for i in range(len(draws))]
+    return paths
 
 
 def _first(events: Sequence[Event], kind: str) -> float:
@@ -139,8 +189,9 @@ def plot_run(
     t0 = _t0(events)
     t = H["t"] - t0
     deg = np.degrees
-    paths = [
-        _time_figure(
+    draws = [
+        partial(
+            _time_figure,
             out.path(out_dir, "fig05_carrier_pitch"),
             out,
             f"Fig. 5  Carrier pitch angle ({label})",
@@ -150,7 +201,8 @@ def plot_run(
             events,
             t0,
         ),
-        _time_figure(
+        partial(
+            _time_figure,
             out.path(out_dir, "fig06_carrier_roll"),
             out,
             f"Fig. 6  Carrier roll angle ({label})",
@@ -160,7 +212,8 @@ def plot_run(
             events,
             t0,
         ),
-        _trajectory(
+        partial(
+            _trajectory,
             out.path(out_dir, "fig07_trajectory"),
             out,
             f"Fig. 7  Trajectory profile ({label})",
@@ -168,7 +221,8 @@ def plot_run(
             lip=lip,
             deck=deck,
         ),
-        _time_figure(
+        partial(
+            _time_figure,
             out.path(out_dir, "fig08_velocity"),
             out,
             f"Fig. 8  Velocity ({label})",
@@ -182,7 +236,8 @@ def plot_run(
             events,
             t0,
         ),
-        _time_figure(
+        partial(
+            _time_figure,
             out.path(out_dir, "fig09_aoa"),
             out,
             f"Fig. 9  Angle of attack ({label})",
@@ -192,7 +247,8 @@ def plot_run(
             events,
             t0,
         ),
-        _time_figure(
+        partial(
+            _time_figure,
             out.path(out_dir, "fig10_pitch"),
             out,
             f"Fig. 10  Pitch angle ({label})",
@@ -205,7 +261,8 @@ def plot_run(
             events,
             t0,
         ),
-        _time_figure(
+        partial(
+            _time_figure,
             out.path(out_dir, "fig11_flight_path"),
             out,
             f"Fig. 11  Flight-path angle ({label})",
@@ -215,7 +272,8 @@ def plot_run(
             events,
             t0,
         ),
-        _time_figure(
+        partial(
+            _time_figure,
             out.path(out_dir, "fig12_gear_strokes"),
             out,
             f"Fig. 12  Strut strokes of the landing gears ({label})",
@@ -225,7 +283,8 @@ def plot_run(
             events,
             t0,
         ),
-        _time_figure(
+        partial(
+            _time_figure,
             out.path(out_dir, "fig13_tyre_compressions"),
             out,
             f"Fig. 13  Tyre compressions ({label})",
@@ -236,7 +295,7 @@ def plot_run(
             t0,
         ),
     ]
-    return paths
+    return draw_split(draws, out)
 
 
 def _distance(H: dict[str, np.ndarray], events: Sequence[Event]) -> tuple[np.ndarray, float]:
