@@ -3,9 +3,13 @@ in one line with exit code 2 (argparse's usage error), before anything runs."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from skijump import cli
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.parametrize(
@@ -25,6 +29,21 @@ def test_an_out_of_range_option_is_refused_by_name(argv, message, capsys):
     assert exit_info.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].endswith(f"error: {message}"), err
+
+
+def test_the_in_process_run_never_loads_ros(tmp_path: Path) -> None:
+    # `./skijump run --in-process` needs no ROS graph: rclpy and its C extension (~0.1 s of its
+    # start-up, issue 10's <= 5 s target) stay unloaded through the run, the bag and the figures
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom skijump import cli\ncode = cli.main(['run', 'scenarios/calm.yaml', '--in-process', "
+            f"'--set', 'sim.end_time_s=1.0', '--out', {str(tmp_path / 'run')!r}])\n"
+            "print('LOADED', code, *sorted(m for m in sys.modules if m.split('.')[0] in ('rclpy', 'rosgraph_msgs')))")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.strip().splitlines()[-1] in ("LOADED 0", f"LOADED {cli.NO_TAKEOFF_EXIT}"), res.stdout
+    assert (tmp_path / "run" / "bag").is_dir() and any((tmp_path / "run" / "figures").iterdir())
 
 
 def test_the_top_level_help_lists_every_command_without_loading_the_models() -> None:

@@ -36,15 +36,13 @@ from skijump.models.states import EVENT_KINDS
 from skijump.nodes import topics
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import node_spec, run_node
-from skijump.nodes.standard_msgs import SceneStream
+from skijump.nodes.standard_msgs import SceneStream, clock_messages
 from skijump.params import Config
 from skijump.record.bag import BagWriter
-from skijump.record.codec import flat_type
 from skijump.record.live import LIVE_ENV, LiveView
 from skijump.record.messages import stamp_ns, to_cdr
-from skijump.record.steptable import AT_FINAL, CLOCK_TYPE, DERIVED, PRODUCER, STREAMS, TICK_TYPE, message_class
+from skijump.record.steptable import AT_FINAL, DERIVED, PRODUCER, STREAMS, message_class
 from skijump.sim.scenario import scenario_text
-from skijump.units import NS_PER_S
 
 # the kind of the aircraft's last event of a run: the step that carries it is the run's final one
 # (the recorder knows it from the data, before the clock's final grant can tell it)
@@ -88,16 +86,6 @@ class DerivedPublisher:
     def publish(self, cdr: bytes) -> None:
         if self.always or self.readers:
             self.pub.publish(cdr)
-
-
-Clock, Tick = flat_type(CLOCK_TYPE), flat_type(TICK_TYPE)
-
-
-def clock_messages(step: int, time_ns: int, dt_s: float, final: bool) -> list[tuple[str, Any]]:
-    """The first records of step ``step`` in every bag: /clock (the step's time) and its tick as one
-    step (the clock's grants cover several steps and carry the run id and tag), as flat tuples."""
-    sec, nanosec = divmod(time_ns, NS_PER_S)
-    return [(topics.CLOCK, Clock(sec, nanosec)), (topics.TICK, Tick(step, sec, nanosec, dt_s, final, "", ""))]
 
 
 class RecorderNode(LockstepNode):

@@ -36,10 +36,11 @@ from typing import Any
 
 from skijump.models.deck import Deck
 from skijump.models.frames import euler_quaternion
-from skijump.nodes import topics
 from skijump.params import Config, Number, Section, load_data_file
+from skijump.record import topics
 from skijump.record.codec import default, field_span, flat_type
 from skijump.record.messages import message_type
+from skijump.record.steptable import CLOCK_TYPE, TICK_TYPE
 from skijump.units import NS_PER_S
 
 TransformStamped, TFMessage = flat_type("geometry_msgs/msg/TransformStamped"), flat_type("tf2_msgs/msg/TFMessage")
@@ -75,6 +76,16 @@ def scene_sizes(scenario: Config) -> tuple[float, float, float]:
     carrier = load_data_file(f"carriers/{scenario.carrier.type}/scene.yaml", CARRIER_SCENE.fields)
     aircraft = load_data_file(f"aircraft/{scenario.aircraft.type}/scene.yaml", AIRCRAFT_SCENE.fields)
     return float(carrier["deck_width_m"]), float(aircraft["length_m"]), float(scenario.aircraft.span_m)
+
+
+Clock, Tick = flat_type(CLOCK_TYPE), flat_type(TICK_TYPE)
+
+
+def clock_messages(step: int, time_ns: int, dt_s: float, final: bool) -> list[tuple[str, Any]]:
+    """The first records of step ``step`` in every bag: /clock (the step's time) and its tick as one
+    step (the clock's grants cover several steps and carry the run id and tag), as flat tuples."""
+    sec, nanosec = divmod(time_ns, NS_PER_S)
+    return [(topics.CLOCK, Clock(sec, nanosec)), (topics.TICK, Tick(step, sec, nanosec, dt_s, final, "", ""))]
 
 
 def static_transforms(t_ns: int) -> Any:

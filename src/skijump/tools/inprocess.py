@@ -17,8 +17,7 @@ from pathlib import Path
 
 from skijump.errors import SkijumpError
 from skijump.nodes.convert import stream_messages
-from skijump.nodes.recorder import clock_messages
-from skijump.nodes.standard_msgs import SceneStream
+from skijump.nodes.standard_msgs import SceneStream, clock_messages
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LiveView
