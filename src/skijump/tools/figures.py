@@ -23,10 +23,10 @@ Files: ``<name>.<fmt>`` with ``fmt`` one of :data:`FORMATS`, rasters at ``dpi`` 
 
 from __future__ import annotations
 
+import contextlib
 import io
 import math
 import os
-import pickle
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -42,6 +42,7 @@ import numpy as np
 from skijump.errors import SkijumpError
 from skijump.models.states import Event
 from skijump.sim.histories import leg_names
+from skijump.tools.forked import ChildFailed, Forked
 from skijump.tools.trough import first_trough
 
 MARKED = (("release", "release", "k", ":"), ("ramp_entry", "ramp entry", "C0", "--"),
@@ -104,33 +105,26 @@ def draw_split(draws: list[partial[Path]], out: Output) -> list[Path]:
             draw()
         return paths
     first = len(out.held) if out.held is not None else 0
-    read_fd, write_fd = os.pipe()
-    pid = os.fork()
-    if pid == 0:  # the child: the odd figures; its report on the pipe, then exit without clean-up
-        os.close(read_fd)
-        code = 0
-        try:
-            for draw in draws[1::2]:
-                draw()
-            report: object = out.held[first:] if out.held is not None else []
-        except BaseException as exc:  # named, for the parent to raise
-            report, code = f"{type(exc).__name__}: {exc}", 1
-        with os.fdopen(write_fd, "wb") as pipe:
-            pickle.dump(report, pipe)
-        os._exit(code)
-    os.close(write_fd)
+
+    def draw_odd() -> list[tuple[Path, bytes]]:  # in the child: its figures (their bytes when held)
+        for draw in draws[1::2]:
+            draw()
+        return out.held[first:] if out.held is not None else []
+
+    child = Forked(draw_odd)
     try:
         for draw in draws[0::2]:
             draw()
-    finally:
-        with os.fdopen(read_fd, "rb") as pipe:
-            data = pipe.read()
-        os.waitpid(pid, 0)
-    report = pickle.loads(data) if data else "it ended without a report"
-    if isinstance(report, str):
-        raise SkijumpError(f"drawing figures in a second process failed: {report}")
+    except BaseException:
+        with contextlib.suppress(Exception):
+            child.wait()  # reaped; this process's error is the one raised
+        raise
+    try:
+        theirs = child.wait()
+    except ChildFailed as exc:
+        raise SkijumpError(f"drawing figures in a second process failed: {exc}") from None
     if out.held is not None:  # in the figures' order: this process's and the child's alternately
-        mine, theirs = out.held[first:], list(report)
+        mine = out.held[first:]
         out.held[first:] = [(mine if i % 2 == 0 else theirs)[i // 2] for i in range(len(draws))]
     return paths
 

@@ -11,8 +11,6 @@ which also serves a live view), or after the run by a child process while the ca
 
 from __future__ import annotations
 
-import json
-import os
 from pathlib import Path
 
 from skijump.errors import SkijumpError
@@ -27,6 +25,7 @@ from skijump.sim.lockstep import dt_to_ns
 from skijump.sim.runner import RunResult, run
 from skijump.sim.scenario import scenario_text
 from skijump.sim.schedule import StepOutputs
+from skijump.tools.forked import ChildFailed, Forked
 
 
 def step_messages(out: StepOutputs, dt_ns: int, dt_s: float, final: bool, scene: SceneStream) -> list[tuple[str, int, object]]:
@@ -58,49 +57,29 @@ def start_in_process(scenario: Config, bag_path: Path, storage: str = "mcap") ->
     other core; :meth:`PendingBag.wait` returns once the bag is complete, or raises its error."""
     outs: list[StepOutputs] = []
     result = run(scenario, observer=lambda k, out: outs.append(out))
-    read_fd, write_fd = os.pipe()
-    pid = os.fork()
-    if pid == 0:  # the child: write the bag, report an error on the pipe, exit without clean-up
-        os.close(read_fd)
-        code = 0
-        try:
-            scene = SceneStream(scenario, dt_to_ns(scenario.sim.dt_s))
-            with BagWriter(bag_path, scenario_text(scenario), storage) as bag:
-                for out in outs:
-                    _write_step(bag, out, scenario, scene, None)
-        except OSError as exc:
-            os.write(write_fd, json.dumps([exc.errno, exc.strerror, str(exc.filename or "")]).encode())
-            code = 1
-        except BaseException as exc:  # anything else: named, for the parent to raise
-            os.write(write_fd, json.dumps([None, f"{type(exc).__name__}: {exc}", ""]).encode())
-            code = 1
-        finally:
-            os._exit(code)
-    os.close(write_fd)
-    return result, PendingBag(pid, read_fd, bag_path)
+
+    def write() -> None:
+        scene = SceneStream(scenario, dt_to_ns(scenario.sim.dt_s))
+        with BagWriter(bag_path, scenario_text(scenario), storage) as bag:
+            for out in outs:
+                _write_step(bag, out, scenario, scene, None)
+
+    return result, PendingBag(Forked(write), bag_path)
 
 
 class PendingBag:
     """A bag being written by a child process (:func:`start_in_process`)."""
 
-    def __init__(self, pid: int, read_fd: int, path: Path) -> None:
-        self.pid, self.fd, self.path = pid, read_fd, path
+    def __init__(self, writer: Forked, path: Path) -> None:
+        self.writer, self.path = writer, path
 
     def wait(self) -> None:
-        """Return once the bag is written; raise the child's OSError (a full disk) or SkijumpError."""
-        if self.pid == 0:
-            return
-        with os.fdopen(self.fd, "rb") as pipe:
-            report = pipe.read()
-        _, status = os.waitpid(self.pid, 0)
-        self.pid = 0
-        if report:
-            errno_, text, filename = json.loads(report)
-            if errno_ is not None:
-                raise OSError(errno_, text, filename or None)
-            raise SkijumpError(f"writing the bag {self.path} failed: {text}")
-        if status != 0:
-            raise SkijumpError(f"writing the bag {self.path} failed (its writer ended with status {status})")
+        """Return once the bag is written (at once when already waited for); raise the child's
+        OSError (a full disk) or SkijumpError."""
+        try:
+            self.writer.wait()
+        except ChildFailed as exc:
+            raise SkijumpError(f"writing the bag {self.path} failed: {exc}") from None
 
 
 def _write_step(bag: BagWriter, out: StepOutputs, scenario: Config, scene: SceneStream, live: LiveView | None) -> None:
