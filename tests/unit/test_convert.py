@@ -54,7 +54,7 @@ def _outputs_bytes(st: Any, step: int, values: Any, inputs: dict[str, Any]) -> l
 @pytest.mark.parametrize("stage", [st.node for st in STAGES if st.inputs])
 def test_a_stepper_fed_as_a_node_computes_the_in_process_outputs_bit_for_bit(stage: str, steps: list[StepOutputs]) -> None:
     st = next(s for s in STAGES if s.node == stage)
-    assert any((stage, name) in VIEWS for name in st.inputs) or stage == "aircraft"  # the views are in use here
+    assert any((stage, name) in VIEWS for name in st.inputs)  # the views are in use here
     stepper = STEPPERS[stage](load_scenario(SCENARIO))
     convert = {name: stage_input(stage, name) for name in st.inputs}
     final = len(steps) - 1

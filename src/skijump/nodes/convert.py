@@ -105,11 +105,15 @@ def carrier_to_msg(c: CarrierState, step: int) -> Any:
 
 
 _DECK_EULER = _span(DeckState, "euler_x", "euler_z")
+# within the 25 floats (position, velocity, acceleration, orientation x y z w, euler, rate, omega,
+# omega dot): the CarrierState's vectors, in its order
+_DECK_PARTS = tuple(slice(i, i + 3) for i in (0, 3, 6, 13, 16, 19, 22))
 
 
 def carrier_from_msg(m: Any, t: float) -> CarrierState:
-    v = np.array(m[_DECK])  # position, velocity, acceleration, orientation (x y z w), euler, rate, omega, omega dot
-    return CarrierState(t, v[0:3], v[3:6], v[6:9], v[13:16], v[16:19], v[19:22], v[22:25], euler_to_matrix(*m[_DECK_EULER]))
+    a, b, c, d, e, f, g = _DECK_PARTS
+    v = np.array(m[_DECK])
+    return CarrierState(t, v[a], v[b], v[c], v[d], v[e], v[f], v[g], euler_to_matrix(*m[_DECK_EULER]))
 
 
 # -- wind -------------------------------------------------------------------------------------------
@@ -144,6 +148,7 @@ def wind_from_msg(m: Any, t: float) -> WindSample:
 
 # -- aircraft and gear --------------------------------------------------------------------------------
 _AIRCRAFT = _span(AircraftStateMsg, "position_carrier_x", "angular_velocity_z")  # the 7 vectors
+_AIRCRAFT_PARTS = tuple(slice(i, i + 3) for i in range(0, 21, 3))  # within them, the AircraftState's vectors in its order
 _AIRCRAFT_PHASE = field_index(AircraftStateMsg.__msgtype__, "phase")
 
 
@@ -160,9 +165,10 @@ assert AircraftStateMsg._fields[_AIRCRAFT_SCALARS] == AircraftState._fields[9:]
 
 
 def aircraft_from_msg(m: Any, t: float) -> AircraftState:
+    a, b, c, d, e, f, g = _AIRCRAFT_PARTS
     v = np.array(m[_AIRCRAFT])
-    return AircraftState(t, _name(PHASES, m[_AIRCRAFT_PHASE], "AircraftState.phase"), v[0:3], v[3:6], v[6:9],
-                         v[9:12], v[12:15], v[15:18], v[18:21], *m[_AIRCRAFT_SCALARS])
+    return AircraftState(t, _name(PHASES, m[_AIRCRAFT_PHASE], "AircraftState.phase"), v[a], v[b], v[c], v[d], v[e],
+                         v[f], v[g], *m[_AIRCRAFT_SCALARS])
 
 
 def gear_to_msg(g: GearState, step: int) -> Any:
@@ -223,8 +229,12 @@ def lso_status_from_msg(m: Any, t: float) -> LsoStatus:
 # values (float64 to float64) with fewer objects built a step: numpy's per-call cost is most of such
 # a small conversion's (docs/performance.md). tests/unit/test_convert.py runs each stepper on the
 # views and on the records side by side and compares the outputs bit for bit.
-_AIRCRAFT_VECTORS = tuple(slice(_AIRCRAFT.start + 3 * i, _AIRCRAFT.start + 3 * i + 3) for i in range(7))
-_DECK_VECTORS = tuple(slice(_DECK.start + i, _DECK.start + i + 3) for i in (0, 3, 6, 13, 16, 19, 22))  # as carrier_from_msg's
+def _in_message(span: slice, parts: tuple[slice, ...]) -> tuple[slice, ...]:
+    """The positions in the message of the parts of one of its spans."""
+    return tuple(slice(span.start + s.start, span.start + s.stop) for s in parts)
+
+
+_AIRCRAFT_VECTORS, _DECK_VECTORS = _in_message(_AIRCRAFT, _AIRCRAFT_PARTS), _in_message(_DECK, _DECK_PARTS)
 
 
 def aircraft_view(m: Any, t: float) -> AircraftState:

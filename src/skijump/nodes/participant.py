@@ -194,19 +194,16 @@ class LockstepNode(Completion, Node):
         inputs that come first are converted while the step still waits for the others, not after
         the last (docs/performance.md)."""
         self.gate.declare(name, lag, on_final)
-        if convert is None:
-            def on_msg(msg: Any, data: bytes) -> None:
-                if self.accept_input(name, topic, msg, data):
-                    self._run_ready()
-        else:
-            records, to_record = self._records.setdefault(name, {}), convert
+        records = self._records.setdefault(name, {}) if convert is not None else None
+        if convert is not None:
             self._converters.append((msgtype, convert))
 
-            def on_msg(msg: Any, data: bytes) -> None:
-                if self.accept_input(name, topic, msg, data):
+        def on_msg(msg: Any, data: bytes) -> None:
+            if self.accept_input(name, topic, msg, data):
+                if records is not None and convert is not None:
                     step = int(msg.step)
-                    records[step] = to_record(msg, self.step_time(step))
-                    self._run_ready()
+                    records[step] = convert(msg, self.step_time(step))
+                self._run_ready()
 
         (self.subscribe_bundled if bundled else self.subscribe_raw)(topic, msgtype, on_msg)
 

@@ -97,7 +97,7 @@ def static_transforms(t_ns: int) -> Any:
 # the inertial motion of S and of B in the step's DeckState and AircraftState messages (flat tuples),
 # by position: position in I (m), z-y-x Euler angles relative to I (rad), velocity in I (m/s),
 # angular velocity in the frame itself (rad/s), and the orientation (x, y, z, w) where the message
-# has one (the DeckState's: the quaternion of its Euler angles, as computed here)
+# has one (the DeckState's: the quaternion of its Euler angles, by the same euler_quaternion)
 def _motion_fields(msgtype: str, position: str, euler: str, velocity: str, omega: str,
                    orientation: str | None = None) -> tuple[slice | None, ...]:
     spans = tuple(field_span(msgtype, f + "_x", f + "_z") for f in (position, euler, velocity, omega))
