@@ -269,16 +269,15 @@ def test_a_runs_messages_come_back_the_same_through_rosbags_and_rclpy() -> None:
     from skijump.record.steptable import RECORDED_TOPICS, message_class
     from skijump.sim.runner import run
     from skijump.sim.scenario import load_scenario
-    from skijump.tools.inprocess import step_messages
+    from skijump.tools.inprocess import step_records
 
     sc = load_scenario(ROOT / "scenarios" / "paper_sea_state_4.yaml", [("sim.end_time_s", 0.5)])
     msgs: list = []
     scene = SceneStream(sc, 10_000_000)
-    run(sc, observer=lambda k, out: msgs.extend(step_messages(out, 10_000_000, 0.01, out.wind is None, scene)))
+    run(sc, observer=lambda k, out: msgs.extend(step_records(out, 10_000_000, 0.01, out.wind is None, scene)))
     assert {t for t, _, _ in msgs} == set(RECORDED_TOPICS)  # every type (the final step has the end event)
-    for topic, _, m in msgs:
+    for topic, _, data in msgs:
         typ = RECORDED_TOPICS[topic]
-        data = to_cdr(m)
         assert to_cdr(from_cdr(data, typ)) == data
         # rclpy's serializer leaves the padding as it finds it: compare what rosbags makes of it
         assert to_cdr(from_cdr(serialize_message(deserialize_message(data, message_class(typ))), typ)) == data

@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from skijump.errors import SkijumpError
 from skijump.nodes.convert import FROM_MSG, stream_messages
 from skijump.record import codec
 from skijump.record.bag import typestore
@@ -129,6 +130,51 @@ def test_encoding_is_rosbags_and_decoding_reads_rosbags_in_both_byte_orders(msgt
 def test_the_default_tuple_is_rosbags_default_message(msgtype: str) -> None:
     assert codec.encode(codec.default(msgtype)) == to_cdr(_default_message(msgtype))
     assert codec.flat_type(msgtype).__msgtype__ == msgtype
+
+
+def _sequences_of_strings_or_messages(msgtype: str) -> bool:
+    return any(step[0] in (codec._SEQ_MSG, codec._SEQ_STR) for step in codec.layout(msgtype).steps)
+
+
+@pytest.mark.parametrize("msgtype", TYPES)
+def test_a_template_gives_rosbags_bytes_for_any_numbers_and_fixed_strings(msgtype: str) -> None:
+    # a Template's one-call bytes must be the encoder's (rosbags') for every value of its numbers,
+    # whatever its fixed strings and sequences hold (each message here fixes its own, random ones)
+    rng = random.Random(msgtype)
+    lay = codec.layout(msgtype)
+    runs = {f for step, at in _steps_at(lay) if step[0] == codec._RUN for f in lay.fields[at:at + step[3]]}
+    for _ in range(30):
+        msg = _nested(msgtype, rng)
+        flat = lay.cls._make(_flatten(msg, msgtype))
+        fixed = {f: getattr(flat, f) for f in lay.fields if f not in runs}
+        if _sequences_of_strings_or_messages(msgtype):
+            with pytest.raises(SkijumpError, match="cannot hold a sequence"):
+                codec.Template(msgtype, **fixed)
+            return
+        template = codec.Template(msgtype, **fixed)
+        values = [getattr(flat, f) for f in template.fields]
+        assert template.encode(*values) == to_cdr(msg)
+        assert _same(template.message(*values), flat)
+
+
+def _steps_at(lay: Any) -> list[tuple[Any, int]]:
+    """Each step of a layout with the position of its first field."""
+    out, at = [], 0
+    for step in lay.steps:
+        out.append((step, at))
+        at += step[3] if step[0] == codec._RUN else 1
+    return out
+
+
+def test_a_template_names_what_it_cannot_fix() -> None:
+    odom = "nav_msgs/msg/Odometry"
+    strings = {"header_frame_id": "a", "child_frame_id": "b", "pose_covariance": (0.0,) * 36}
+    with pytest.raises(SkijumpError, match="has no field.* no_such"):
+        codec.Template(odom, **strings, twist_covariance=(0.0,) * 36, no_such=1)
+    with pytest.raises(SkijumpError, match=r"Odometry.twist_covariance: a Template's strings and sequences are fixed"):
+        codec.Template(odom, **strings)
+    with pytest.raises(SkijumpError, match="fixes all or none of the numbers header_stamp_sec, header_stamp_nanosec"):
+        codec.Template(odom, **strings, twist_covariance=(0.0,) * 36, header_stamp_sec=0)
 
 
 def test_bytes_that_are_not_the_type_raise_malformed_message_never_another_error() -> None:

@@ -2,17 +2,18 @@
 
 A lockstep participant like the others, which takes every stream from its producers' bundles (one
 per acknowledgement, :class:`~skijump.nodes.participant.LockstepNode`) rather than from its topic:
-it acknowledges step k only once it holds the tick and
-every stream of the step table present at step k (:mod:`skijump.record.steptable`; the events in
-the number the aircraft state announces), then writes /clock, the tick and the streams in the
-table's order with their sim times as log times, so the bag is complete and the same run after run. The bag is
-closed at the normal end (metadata ``skijump.complete: "true"``), and on Ctrl-C, SIGTERM or a
-failed run (``"false"``, with the reason and ``skijump.failure``), holding every step completed
-until then. Every message is verified (run id, tag: :mod:`skijump.nodes.auth`) and recorded with
-``run_id`` and ``auth`` emptied; foreign messages are dropped and counted
+it acknowledges step k only once it holds the tick and every stream of the step table present at
+step k (:mod:`skijump.record.steptable`; the events in the number the aircraft state announces),
+then writes /clock, the tick and the streams in the table's order with their sim times as log times,
+so the bag is complete and the same run after run. The bag is closed at the normal end (metadata
+``skijump.complete: "true"``; the final step's records go to the file before its acknowledgement,
+the summary and ``metadata.yaml`` after it, so that the clock does not wait for them), and on
+Ctrl-C, SIGTERM or a failed run (``"false"``, with the reason and ``skijump.failure``), holding
+every step completed until then. Every message is verified (run id, tag: :mod:`skijump.nodes.auth`)
+and recorded with ``run_id`` and ``auth`` emptied; foreign messages are dropped and counted
 (``skijump.foreign_messages``). A write error (a full disk) ends the run naming it. Every
-``FLUSH_STEPS`` steps the pending MCAP chunk goes to the file, so a SIGKILLed recorder (which
-cannot close its bag) loses only the steps since; the launcher recovers such a bag into a new one
+``FLUSH_STEPS`` steps the pending MCAP chunk goes to the file, so a SIGKILLed recorder (which cannot
+close its bag) loses only the steps since; the launcher recovers such a bag into a new one
 (:func:`skijump.record.bag.recover_bag`). See :mod:`skijump.record.bag` for the format.
 
 After a step's messages it derives the standard ones (/tf, /tf_static, the odometries, the scene
@@ -36,7 +37,7 @@ from skijump.models.states import EVENT_KINDS
 from skijump.nodes import topics
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.runtime import node_spec, run_node
-from skijump.nodes.standard_msgs import SceneStream, clock_messages
+from skijump.nodes.standard_msgs import SceneStream, clock_records
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LIVE_ENV, LiveView
@@ -154,8 +155,7 @@ class RecorderNode(LockstepNode):
     def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         """Write step ``step``'s records in one batch (and serve them live): /clock, the tick, the
         streams in the table's order (without run id and tag), the derived standard messages."""
-        records: list[tuple[str, int, bytes]] = [(topic, time_ns, to_cdr(msg))
-                                                 for topic, msg in clock_messages(step, time_ns, self.scenario.sim.dt_s, final)]
+        records = [(topic, time_ns, cdr) for topic, cdr in clock_records(step, time_ns, self.scenario.sim.dt_s, final)]
         for s in STREAMS:
             if not s.many:
                 msg = inputs[s.name]
@@ -170,17 +170,14 @@ class RecorderNode(LockstepNode):
                 self.drop_foreign(s.topic, f"{len(got)} messages for step {step}, {announced} announced; "
                                            f"recorded the first {announced}")  # fmt: skip
             records += [(s.topic, stamp_ns(m), _bag_cdr(m, cdr)) for m, cdr in got[:announced]]
-        for topic, msg in self.scene.messages(step, inputs["carrier"], inputs["aircraft"], final):
-            cdr = to_cdr(msg)
+        for topic, cdr in self.scene.records(step, inputs["carrier"], inputs["aircraft"], final):
             self.derived_pubs[topic].publish(cdr)
             records.append((topic, time_ns, cdr))
         self.bag.write_many(records)
         if self.live is not None:
             self.live.log_many(records)
-        if final:
-            self.on_close("done")
-        elif step % FLUSH_STEPS == FLUSH_STEPS - 1:
-            self.bag.flush()
+        if final or step % FLUSH_STEPS == FLUSH_STEPS - 1:
+            self.bag.flush()  # the final step's too: the bag is closed (its summary written) after the final acknowledgement
 
     def on_close(self, reason: str) -> None:
         self.bag.close(reason == "done", reason, self.failure, {"skijump.foreign_messages": str(self.foreign.count)})

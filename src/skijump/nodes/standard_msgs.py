@@ -19,7 +19,8 @@ child's origin in the parent frame and the rotation taking child components to p
 
 Every message is a flat tuple (:mod:`skijump.record.codec`), encoded by the codec; those of every
 step (/tf and the odometries) are built by position and computed in plain floats (the orientation
-as the quaternion of the Euler angles).
+as the quaternion of the Euler angles), the odometries' and the clock's bytes packed in one call
+each (:class:`~skijump.record.codec.Template`: their strings and covariances never change).
 
 Odometry (``/carrier/odom``, ``/aircraft/odom``): pose of the child frame in ``world_ned``, twist in
 the child frame (nav_msgs' convention): linear velocity ``R_SI v_I`` (``R_BI v_I``), angular velocity
@@ -38,7 +39,7 @@ from skijump.models.deck import Deck
 from skijump.models.frames import euler_quaternion
 from skijump.params import Config, Number, Section, load_data_file
 from skijump.record import topics
-from skijump.record.codec import default, field_span, flat_type
+from skijump.record.codec import Template, default, encode, field_span, flat_type
 from skijump.record.messages import message_type
 from skijump.record.steptable import CLOCK_TYPE, TICK_TYPE
 from skijump.units import NS_PER_S
@@ -78,14 +79,17 @@ def scene_sizes(scenario: Config) -> tuple[float, float, float]:
     return float(carrier["deck_width_m"]), float(aircraft["length_m"]), float(scenario.aircraft.span_m)
 
 
-Clock, Tick = flat_type(CLOCK_TYPE), flat_type(TICK_TYPE)
 
 
-def clock_messages(step: int, time_ns: int, dt_s: float, final: bool) -> list[tuple[str, Any]]:
-    """The first records of step ``step`` in every bag: /clock (the step's time) and its tick as one
-    step (the clock's grants cover several steps and carry the run id and tag), as flat tuples."""
+_CLOCK, _TICK = Template(CLOCK_TYPE), Template(TICK_TYPE, run_id="", auth="")
+
+
+def clock_records(step: int, time_ns: int, dt_s: float, final: bool) -> list[tuple[str, bytes]]:
+    """The first records of step ``step`` in every bag, as (topic, CDR bytes): /clock (the step's
+    time) and its tick as one step (the clock's grants cover several steps and carry the run id
+    and tag; the bag's has neither)."""
     sec, nanosec = divmod(time_ns, NS_PER_S)
-    return [(topics.CLOCK, Clock(sec, nanosec)), (topics.TICK, Tick(step, sec, nanosec, dt_s, final, "", ""))]
+    return [(topics.CLOCK, _CLOCK.encode(sec, nanosec)), (topics.TICK, _TICK.encode(step, sec, nanosec, dt_s, final))]
 
 
 def static_transforms(t_ns: int) -> Any:
@@ -144,10 +148,20 @@ def poses(t_ns: int, carrier: Pose, aircraft: Pose) -> Any:
                       transform(t_ns, WORLD_NED, BODY, aircraft.position, aircraft.q)))
 
 
+# the odometry of each child frame: its frame ids and (zero) covariances are those of every step
+ODOMETRY = {child: Template(Odometry.__msgtype__, header_frame_id=WORLD_NED, child_frame_id=child,
+                            pose_covariance=NO_COVARIANCE, twist_covariance=NO_COVARIANCE) for child in (CARRIER, BODY)}
+
+
+def odometry_values(t_ns: int, pose: Pose) -> tuple[Any, ...]:
+    """An odometry's stamp, pose in ``world_ned`` and twist in the child frame (linear ``R^T v_I``,
+    angular the frame's own), in the order of :data:`ODOMETRY`'s values."""
+    return (*divmod(t_ns, NS_PER_S), *pose.position, *pose.q, *to_frame(pose.q, pose.velocity), *pose.omega)
+
+
 def odometry(t_ns: int, child: str, pose: Pose) -> Any:
-    """Pose of ``child`` in ``world_ned``; twist in ``child`` (linear ``R^T v_I``, angular the frame's own)."""
-    return Odometry(*divmod(t_ns, NS_PER_S), WORLD_NED, child, *pose.position, *pose.q, NO_COVARIANCE,
-                    *to_frame(pose.q, pose.velocity), *pose.omega, NO_COVARIANCE)
+    """Pose of ``child`` in ``world_ned``; twist in ``child`` (:func:`odometry_values`), as a flat tuple."""
+    return ODOMETRY[child].message(*odometry_values(t_ns, pose))
 
 
 def carrier_pose(deck_state: Any) -> Pose:
@@ -220,7 +234,7 @@ def trace_marker(t_ns: int, points_I: Any) -> Any:
 
 
 class SceneStream:
-    """The standard messages of each step, in order: (topic, message) pairs.
+    """The standard messages of each step, in order: (topic, CDR bytes) pairs (:meth:`records`).
 
     Step 0 adds /tf_static and /scene/markers; every step /tf and the two odometries; every
     :data:`TRACE_PERIOD_S` (and the final step) /scene/trace with a point every such period.
@@ -238,17 +252,18 @@ class SceneStream:
         # first call in a process loads numba (~0.4 s), which would otherwise fall in the run
         self.markers = scene_markers(0, self.deck, *self.sizes)
 
-    def messages(self, step: int, deck_state: Any, aircraft_state: Any, final: bool) -> list[tuple[str, Any]]:
+    def records(self, step: int, deck_state: Any, aircraft_state: Any, final: bool) -> list[tuple[str, bytes]]:
         """The standard messages of step ``step`` from its DeckState and AircraftState messages
-        (flat tuples: :mod:`skijump.record.codec`)."""
+        (flat tuples: :mod:`skijump.record.codec`), as (topic, CDR bytes)."""
         t_ns = step * self.dt_ns
-        out: list[tuple[str, Any]] = []
+        out: list[tuple[str, bytes]] = []
         if step == 0:
-            out += [(topics.TF_STATIC, static_transforms(t_ns)), (topics.SCENE, self.markers)]
+            out += [(topics.TF_STATIC, encode(static_transforms(t_ns))), (topics.SCENE, encode(self.markers))]
         carrier, aircraft = carrier_pose(deck_state), aircraft_pose(aircraft_state)
-        out += [(topics.TF, poses(t_ns, carrier, aircraft)), (topics.CARRIER_ODOM, odometry(t_ns, CARRIER, carrier)),
-                (topics.AIRCRAFT_ODOM, odometry(t_ns, BODY, aircraft))]
+        out += [(topics.TF, encode(poses(t_ns, carrier, aircraft))),
+                (topics.CARRIER_ODOM, ODOMETRY[CARRIER].encode(*odometry_values(t_ns, carrier))),
+                (topics.AIRCRAFT_ODOM, ODOMETRY[BODY].encode(*odometry_values(t_ns, aircraft)))]
         if step % self.trace_steps == 0 or final:
             self.trace.append(Point._make(aircraft.position))
-            out.append((topics.TRACE, trace_marker(t_ns, self.trace)))
+            out.append((topics.TRACE, encode(trace_marker(t_ns, self.trace))))
         return out

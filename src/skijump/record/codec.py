@@ -404,3 +404,88 @@ def decode(data: bytes | bytearray | memoryview, msgtype: str) -> Any:
         return lay.decoders["<" if data[1] else ">"](data, 4)[0]
     except (struct.error, UnicodeDecodeError, ValueError) as exc:
         raise MalformedMessage(f"not a {msgtype}: {exc}") from None
+
+
+class Template:
+    """The CDR bytes of messages of one type whose strings and sequences are the same in every
+    message (frame ids, an empty run id, zero covariances): the layout is then fixed, and a
+    message's bytes are one ``struct`` call over its numbers (the fixed parts, padding included,
+    are constants of the format) instead of the general encoder's run-by-run steps.
+
+    ``fixed``: every string and sequence field of ``msgtype`` by flat name (numbers may be fixed
+    too: their runs then go out with the fixed parts); the others, the *values*, are given to
+    :meth:`encode` and :meth:`message` in the type's field order (:attr:`fields`).
+    ``encode(*values) == encode(message(*values))`` (``tests/unit/test_codec.py``)."""
+
+    def __init__(self, msgtype: str, **fixed: Any) -> None:
+        lay = layout(msgtype)
+        unknown = sorted(set(fixed) - set(lay.fields))
+        if unknown:
+            raise SkijumpError(f"{msgtype} has no field(s) {', '.join(unknown)}")
+        self.msgtype = msgtype
+        self._sample = lay.cls._make(lay.defaults)._replace(**fixed)
+        data = encode(self._sample)
+        self.fields = tuple(f for f in lay.fields if f not in fixed)
+        self._at = tuple(lay.fields.index(f) for f in self.fields)
+        # the whole message's format, its constant parts, the arguments of its one call in order
+        fmt: list[str] = ["<"]
+        consts: list[bytes] = []
+        args: list[str] = []
+        pos = done = i = 0  # pos: in the message (after the encapsulation header); done: bytes in the format so far
+        for step in lay.steps:
+            kind, names = step[0], lay.fields[i:i + (step[3] if step[0] == _RUN else 1)]
+            size = _fixed_size(step, [getattr(self._sample, n) for n in names], pos)
+            if kind == _RUN and not set(names) & set(fixed):  # a run of values: the constant bytes before it, then its format
+                start = pos + -pos % step[2]
+                if start + 4 > done:
+                    fmt.append(f"{start + 4 - done}s")
+                    args.append(f"C{len(consts)}")
+                    consts.append(data[done:start + 4])
+                fmt.append(step[1])
+                args += [f"v{self.fields.index(n)}" for n in names]
+                pos = start + struct.calcsize("<" + step[1])
+                done = pos + 4
+            elif kind == _RUN and not set(names) <= set(fixed):
+                raise SkijumpError(f"{msgtype}: a Template fixes all or none of the numbers {', '.join(names)}")
+            elif kind != _RUN and names[0] not in fixed:
+                raise SkijumpError(f"{msgtype}.{names[0]}: a Template's strings and sequences are fixed (give its value)")
+            else:
+                pos += size
+            i += len(names)
+        if len(data) > done:
+            fmt.append(f"{len(data) - done}s")
+            args.append(f"C{len(consts)}")
+            consts.append(data[done:])
+        self._struct = struct.Struct("".join(fmt))
+        namespace: dict[str, Any] = {"S": self._struct.pack, **{f"C{k}": c for k, c in enumerate(consts)}}
+        values = ", ".join(f"v{k}" for k in range(len(self.fields)))
+        exec(compile(f"def f({values}):\n    return S({', '.join(args)})", f"<codec template {msgtype}>", "exec"), namespace)
+        self.encode: Callable[..., bytes] = namespace["f"]
+        if self.encode(*(getattr(self._sample, f) for f in self.fields)) != data:
+            raise SkijumpError(f"{msgtype}: the template's bytes differ from the encoder's")  # a layout not handled here
+
+    def message(self, *values: Any) -> Any:
+        """The flat tuple of ``values`` with the fixed fields."""
+        merged = list(self._sample)
+        for k, v in zip(self._at, values, strict=True):
+            merged[k] = v
+        return tuple.__new__(type(self._sample), merged)
+
+
+def _fixed_size(step: tuple[Any, ...], values: list[Any], pos: int) -> int:
+    """Bytes a fixed step takes at ``pos`` (from the message's start, after the encapsulation
+    header), its alignment padding included."""
+    kind = step[0]
+    if kind == _RUN:
+        return -pos % step[2] + struct.calcsize("<" + step[1])
+    pad4 = -pos % 4
+    if kind == _STR:
+        return pad4 + 4 + len(values[0].encode()) + 1
+    if kind == _ARRAY:
+        return -pos % step[2] + step[2] * step[3]
+    if kind == _SEQ_BYTES:
+        return pad4 + 4 + len(values[0])
+    if kind == _SEQ_NUM:
+        at = pos + pad4 + 4
+        return at - pos + ((-at % step[2]) + step[2] * len(values[0]) if values[0] else 0)
+    raise SkijumpError("a Template cannot hold a sequence of strings or of messages")

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from skijump.errors import SkijumpError
 from skijump.nodes.convert import stream_messages
-from skijump.nodes.standard_msgs import SceneStream, clock_messages
+from skijump.nodes.standard_msgs import SceneStream, clock_records
 from skijump.params import Config
 from skijump.record.bag import BagWriter
 from skijump.record.live import LiveView
@@ -28,19 +28,19 @@ from skijump.sim.schedule import StepOutputs
 from skijump.tools.forked import ChildFailed, Forked
 
 
-def step_messages(out: StepOutputs, dt_ns: int, dt_s: float, final: bool, scene: SceneStream) -> list[tuple[str, int, object]]:
-    """(topic, log time ns, message) of one step, in the recorder's order: /clock, the tick, then
+def step_records(out: StepOutputs, dt_ns: int, dt_s: float, final: bool, scene: SceneStream) -> list[tuple[str, int, bytes]]:
+    """(topic, log time ns, CDR bytes) of one step, in the recorder's order: /clock, the tick, then
     every stream of the step table in its order (log time: the message's stamp), then the derived
     standard messages (log time t_k)."""
     k = out.step
     t_ns = k * dt_ns
     data = out._asdict()
-    msgs: list[tuple[str, int, object]] = [(topic, t_ns, m) for topic, m in clock_messages(k, t_ns, dt_s, final)]
+    records = [(topic, t_ns, cdr) for topic, cdr in clock_records(k, t_ns, dt_s, final)]
     streams = {stream.name: stream_messages(stream, data[stream.name], k, data) for stream in STREAMS}
     for stream in STREAMS:
-        msgs += [(stream.topic, stamp_ns(m), m) for m in streams[stream.name]]
-    derived = scene.messages(k, streams["carrier"][0], streams["aircraft"][0], final)
-    return msgs + [(topic, t_ns, m) for topic, m in derived]
+        records += [(stream.topic, stamp_ns(m), to_cdr(m)) for m in streams[stream.name]]
+    derived = scene.records(k, streams["carrier"][0], streams["aircraft"][0], final)
+    return records + [(topic, t_ns, cdr) for topic, cdr in derived]
 
 
 def run_in_process(scenario: Config, bag_path: Path, storage: str = "mcap", live: LiveView | None = None) -> RunResult:
@@ -84,8 +84,7 @@ class PendingBag:
 
 def _write_step(bag: BagWriter, out: StepOutputs, scenario: Config, scene: SceneStream, live: LiveView | None) -> None:
     """Write (and serve) one step's messages."""
-    records = [(topic, t_ns, to_cdr(msg)) for topic, t_ns, msg in
-               step_messages(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene)]
+    records = step_records(out, scene.dt_ns, scenario.sim.dt_s, out.wind is None, scene)
     bag.write_many(records)
     if live is not None:
         live.log_many(records)
