@@ -23,17 +23,37 @@ import math
 import numpy as np
 
 from skijump.compiled import kernel
+from skijump.models.frames import euler_to_matrix
 from skijump.models.states import CarrierState
 
 C_R, C_OMEGA, C_DOMEGA, C_ACC, C_VEL, C_POS = 0, 9, 12, 15, 18, 21
 STAGE_WIDTH = 24
 
 
-def carrier_row(c: CarrierState) -> np.ndarray:
-    """The input row of a carrier state (a_I, not a_S, at ``C_ACC``)."""
+def carrier_row(c: CarrierState | np.ndarray) -> np.ndarray:
+    """The input row of a carrier state (a_I, not a_S, at ``C_ACC``); a row is returned as it is
+    (a node builds it from the DeckState message directly: :func:`motion_row`)."""
+    if isinstance(c, np.ndarray):
+        return c
     row = np.empty(STAGE_WIDTH)
     _fill_row(np.asarray(c.R_IS, dtype=float), c.omega_S, c.omega_dot_S, c.acceleration_I, c.velocity_I,
               c.position_I, row)
+    return row
+
+
+# the order of a carrier state's vectors in ``motion``, the argument of motion_row: position,
+# velocity and acceleration in I, Euler angles (roll, pitch, yaw), their rates, omega_S, domega_S
+M_POS, M_VEL, M_ACC, M_EULER, M_RATE, M_OMEGA, M_DOMEGA = 0, 3, 6, 9, 12, 15, 18
+
+
+@kernel
+def motion_row(motion):
+    """The input row of a carrier state given as its vectors (``M_*`` offsets), ``R_IS`` rebuilt
+    from the Euler angles as :func:`~skijump.models.frames.euler_to_matrix` rebuilds it."""
+    R_IS = euler_to_matrix(motion[M_EULER], motion[M_EULER + 1], motion[M_EULER + 2])
+    row = np.empty(STAGE_WIDTH)
+    _fill_row(R_IS, motion[M_OMEGA:M_OMEGA + 3], motion[M_DOMEGA:M_DOMEGA + 3], motion[M_ACC:M_ACC + 3],
+              motion[M_VEL:M_VEL + 3], motion[M_POS:M_POS + 3], row)
     return row
 
 

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from skijump.errors import LockstepError
+from skijump.models.carrier_extrapolation import motion_row
 from skijump.models.frames import euler_quaternion, euler_to_matrix
 from skijump.models.states import (
     LAUNCH_ACTIONS,
@@ -257,6 +258,18 @@ def carrier_samples(m: Any, t: float) -> CarrierState:
     return CarrierState._make((t, m[a], m[b], m[c], m[d], m[e], m[f], m[g], None))
 
 
+_DECK_LINEAR = _span(DeckState, "position_x", "acceleration_z")
+_DECK_ANGULAR = _span(DeckState, "euler_x", "angular_acceleration_z")
+assert [f[:-2] for f in DeckState._fields[_DECK_LINEAR] + DeckState._fields[_DECK_ANGULAR]][::3] == [
+    "position", "velocity", "acceleration", "euler", "euler_rate", "angular_velocity", "angular_acceleration"]  # motion_row's M_* order
+
+
+def deck_row(m: Any, t: float) -> np.ndarray:
+    """The carrier state of a DeckState message as the aircraft's compiled core takes it: its input
+    row (:func:`~skijump.models.carrier_extrapolation.motion_row`, ``R_IS`` from the Euler angles)."""
+    return motion_row(np.array(m[_DECK_LINEAR] + m[_DECK_ANGULAR]))
+
+
 def as_message(m: Any, t: float) -> Any:
     """The message itself, for a stage that reads only fields it has under the record's names (the
     aircraft reads a pilot input's stick and throttle)."""
@@ -264,19 +277,19 @@ def as_message(m: Any, t: float) -> Any:
 
 
 def wind_total(m: Any, t: float) -> WindSample:
-    """The wind of a Wind message without its components (only the total is read)."""
-    return WindSample(t, np.array(m[_WIND_TOTAL]))
+    """The wind of a Wind message without its components (only the total is read), a tuple."""
+    return WindSample(t, m[_WIND_TOTAL])
 
 
 # (stage, stream) -> the view that stage's stepper is given of the stream (the others: FROM_MSG):
 # the aircraft state is read by component (pilot, LSO) or copied (airwake), as is the carrier state
 # by the LSO (not its rotation matrix) and the airwake (which copies R_IS); the aircraft reads only
-# the total wind and the pilot's stick and throttle (and hands the carrier state's arrays to its
-# compiled core)
+# the total wind and the pilot's stick and throttle, and hands the carrier state to its compiled
+# core as the core's input row
 VIEWS: dict[tuple[str, str], Callable[[Any, float], Any]] = {
     ("airwake", "aircraft"): aircraft_view, ("pilot", "aircraft"): aircraft_view, ("lso", "aircraft"): aircraft_view,
     ("airwake", "carrier"): carrier_view, ("lso", "carrier"): carrier_samples,
-    ("aircraft", "wind"): wind_total, ("aircraft", "pilot"): as_message,
+    ("aircraft", "wind"): wind_total, ("aircraft", "pilot"): as_message, ("aircraft", "carrier"): deck_row,
 }
 
 
