@@ -155,6 +155,16 @@ class Signer:
         self.run_id = run_id
         self._mac = _Mac(key) if key is not None else None
 
+    @property
+    def run_id(self) -> str:
+        return self._run_id
+
+    @run_id.setter
+    def run_id(self, value: str) -> None:
+        self._run_id = value
+        ids = _cdr_string(value)
+        self._ids = ids + bytes(-len(ids) % 4)  # the run id in CDR, padded so that the tag's length is aligned
+
     def sign(self, topic: str, msg: Any) -> Any:
         """``msg`` with this run's id and its tag (the message is changed)."""
         msg.run_id = self.run_id
@@ -169,8 +179,7 @@ class Signer:
         data = to_cdr(msg)
         if not data.endswith(_NO_IDS):
             raise ValueError(f"a {msgtype_of(msg)} to sign has a run id or a tag already")
-        ids = _cdr_string(self.run_id)
-        encoded = data[: -len(_NO_IDS)] + ids + bytes(-len(ids) % 4)
+        encoded = data[: -len(_NO_IDS)] + self._ids
         return encoded + (_cdr_string(self._mac(topic, encoded)) if self._mac is not None else _EMPTY)
 
     def unsigned_cdr(self, data: bytes, auth: str) -> bytes | None:
@@ -179,14 +188,13 @@ class Signer:
         ``data`` does not end in this run's id and that tag. The two are the message's last
         fields, so nothing before them moves: the result is rosbags' encoding of the message with
         both empty, without encoding it."""
-        ids = _cdr_string(self.run_id)
-        start = _suffix_start(data, ids + bytes(-len(ids) % 4) + _cdr_string(auth))
+        start = _suffix_start(data, self._ids + _cdr_string(auth))
         return data[:start] + _NO_IDS if start >= 0 else None
 
     def problem(self, topic: str, msg: Any, data: bytes | None = None) -> str | None:
         """Why ``msg`` is not this run's (None if it is); ``data``: the CDR bytes it was decoded
         from, whose tag is checked as they are when they end in one."""
-        if msg.run_id != self.run_id:
+        if msg.run_id != self._run_id:
             return f"it belongs to another run (id {msg.run_id[:32]!r}, this run {self.run_id!r})"
         if self._mac is None:
             return None
