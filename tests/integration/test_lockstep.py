@@ -96,10 +96,16 @@ def test_clock_times_out_on_a_silent_participant_and_names_it(tmp_path: Path, do
                 p.wait()
 
 
-def test_paced_mode_keeps_sim_time_within_10_percent_of_wall_time(tmp_path: Path, domain_id: int) -> None:
+def test_paced_mode_keeps_sim_time_within_10_percent_of_wall_time(tmp_path: Path, domain_id: int,
+                                                                   realtime_allowed: bool) -> None:
     scenario = write_scenario(tmp_path / "s.yaml", probe_scenario(2, end_time_s=5.0, dt_s=0.01, mode="paced", rate=1.0))
     res = skijump(["run", str(scenario), "--out", str(tmp_path / "out"), "--domain-id", str(domain_id)], domain_id)
     assert res.returncode == 0, res.stdout + res.stderr
+    # paced, every participant keeps the schedule under SCHED_FIFO (where the kernel allows it),
+    # the probes too, which are on no step's chain (a free-running run leaves them at normal priority)
+    said = "SCHED_FIFO priority 1" if realtime_allowed else "normal scheduling"
+    for name in ("probe_1", "probe_2"):
+        assert re.search(rf"\[{name}\] \[INFO\] compute .*, {said} \(done\)", res.stdout), (name, res.stdout[-3000:])
     # the schedule starts at tick 1, once every participant has done step 0 (its first step, which
     # loads its compiled code, is not paced): sim and wall time are counted from there
     log = probe_log(tmp_path / "out", "probe_1")[1:]

@@ -37,7 +37,7 @@ from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
 from skijump.nodes.convert import enum_problem, stage_input, step_data, stream_messages
-from skijump.nodes.priority import on_critical_path, scheduling, use_normal, use_realtime
+from skijump.nodes.priority import realtime_participant, scheduling, use_normal, use_realtime
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, node_spec, peak_rss_mb, process_cpu_s
 from skijump.params import Config
 from skijump.record.bundle import MalformedBundle, pack, unpack
@@ -344,7 +344,8 @@ class LockstepNode(Completion, Node):
         self._registered = True
         self._cpu_registered = process_cpu_s()
         self._last_heard = time.monotonic()
-        priority = self.scenario.clock.realtime_priority if on_critical_path(node_spec(self.scenario, self.participant).kind) else 0
+        kind, paced = node_spec(self.scenario, self.participant).kind, self.scenario.clock.mode == "paced"
+        priority = self.scenario.clock.realtime_priority if realtime_participant(kind, paced) else 0
         self.get_logger().info(f"registered with the lockstep clock; {use_realtime(priority) if priority else 'normal scheduling'}")
         self.on_registered()
         early, self._early = self._early, []

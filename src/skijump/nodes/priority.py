@@ -10,7 +10,8 @@ the chain waits, which on 2 cores is most of the time (docs/performance.md: the 
 8.2x real time, medians of five alternating runs).
 
 The scenario's ``clock.realtime_priority`` (1-49; 0: normal scheduling) is the ``SCHED_FIFO``
-priority of the clock and of every participant on the chain (:func:`on_critical_path`); it stays
+priority of the clock and of every participant on the chain (:func:`on_critical_path`), and in a
+paced run of every participant (:func:`realtime_participant`); it stays
 below the kernel's interrupt threads (priority 50), the network's among them, which deliver the
 chain's messages between hosts.
 A process takes it once its start-up is done (the clock when it starts listening for
@@ -37,6 +38,16 @@ CRITICAL_KINDS: frozenset[str] = frozenset(PRODUCER[n].node for st in STAGES for
 def on_critical_path(kind: str) -> bool:
     """Whether a participant of node kind ``kind`` is on every step's critical path."""
     return kind in CRITICAL_KINDS
+
+
+def realtime_participant(kind: str, paced: bool) -> bool:
+    """Whether a participant of node kind ``kind`` takes the real-time priority: on the chain
+    always; in a paced run every participant. There the schedule is the goal, not the rate: a
+    participant off the chain still acknowledges every step, and one that waits for a core behind
+    another program delays the clock's next grant (the carrier and the recorder behind one busy
+    core put a 1x run 0.1-0.8 s behind its schedule, docs/performance.md), while a paced run uses
+    a fraction of the cores, so the others are not starved."""
+    return paced or on_critical_path(kind)
 
 
 def _threads() -> list[int]:
