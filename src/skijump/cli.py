@@ -299,9 +299,10 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
                        help="for run, physics and replay: the scenario (default scenarios/paper_sea_state_4.yaml)")
     bench.add_argument("--steps", type=int, default=3000, help="lockstep steps per measurement (default 3000)")
     bench.add_argument("--seconds", type=float, default=3.0, help="ping-pong measurement time (default 3 s)")
-    bench.add_argument("--pairs", type=bounded_int(1, 20), default=1,
-                       help="for run: distributed runs and floors, alternating, in [1, 20] (default 1); "
-                       "with more than one, each pair's figures and their medians")
+    bench.add_argument("--pairs", type=bounded_int(1, 20), default=5,
+                       help="for run: distributed runs and floors, alternating, in [1, 20] (default 5: one pair's "
+                       "ratio varies by 0.1 or more on a shared machine); with more than one, each pair's figures "
+                       "and their medians")
     bench.add_argument("--domain-id", type=domain_id, default=None, help="ROS_DOMAIN_ID to use (default: $ROS_DOMAIN_ID or 0)")
     bench.set_defaults(func=cmd_bench)
     return p

@@ -13,9 +13,9 @@ its exit; the clock's from tick 0) with the real-time factor that CPU allows on 
 cores (``*_cpu_bound_rtf``: the bound were every core busy all the time). The last two lines are
 ``distributed_over_floor=<ratio>`` and ``distributed_rtf=<factor>``.
 
-``--pairs N`` runs the distributed run and its floor N times, alternating, and prints each pair's
-real-time factors and ratio, then the medians (the per-node figures are the first pair's): one
-pair's ratio varies by +-0.06 on a shared machine (docs/performance.md).
+``--pairs N`` (default 5) runs the distributed run and its floor N times, alternating, and prints
+each pair's real-time factors and ratio, then the medians (the per-node figures are the first
+pair's): one pair's ratio varies by 0.1 or more on a shared machine (docs/performance.md).
 """
 
 from __future__ import annotations
