@@ -79,8 +79,6 @@ def scene_sizes(scenario: Config) -> tuple[float, float, float]:
     return float(carrier["deck_width_m"]), float(aircraft["length_m"]), float(scenario.aircraft.span_m)
 
 
-
-
 _CLOCK, _TICK = Template(CLOCK_TYPE), Template(TICK_TYPE, run_id="", auth="")
 
 
