@@ -125,6 +125,8 @@ class LsoStepper:
 class AircraftStepper:
     """Aircraft and gear: ``step(t, carrier, wind, pilot, command) -> (AircraftState, GearState, events)``
     of step k+1 (the integration t -> t + dt, dt = the scenario's ``sim.dt_s``); :meth:`initial` is step 0's.
+    The carrier state may come as the compiled core's input row (a node's view of the DeckState:
+    :func:`skijump.nodes.convert.deck_row`).
 
     It decides the end of the run: the step it reaches is the last (:attr:`final`) at the scenario's
     end time, or when it ends the run early (:attr:`ended`: a wheel reached the sea, or the first
@@ -162,7 +164,7 @@ class AircraftStepper:
         """The outputs of step 0: the trimmed holdback, no events."""
         return self.state, self.gear, []
 
-    def step(self, t: float, carrier: CarrierState, wind: WindSample, pilot: PilotInput,
+    def step(self, t: float, carrier: CarrierState | np.ndarray, wind: WindSample, pilot: PilotInput,
              command: LaunchCommand) -> tuple[AircraftState, GearState, list[Event]]:
         if abs(t - self.t) > 1e-9:
             raise SkijumpError(f"aircraft stepper is at t = {self.t:.6f} s, asked to step from {t:.6f} s")

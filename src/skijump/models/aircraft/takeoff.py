@@ -87,9 +87,11 @@ class TakeoffDynamics:
         self.model.rhs_into(self.y, stage, wind_I, controls, self.anchors, self.diag)
         return self.records(stage)
 
-    def advance(self, dt: float, carrier: CarrierState, wind_I, throttle: float, stick_pitch: float,
+    def advance(self, dt: float, carrier: CarrierState | np.ndarray, wind_I, throttle: float, stick_pitch: float,
                 stick_roll: float, launch: bool) -> tuple[AircraftState, GearState, list[Event]]:
-        """Integrate t -> t + dt; returns the records at t + dt and the events found."""
+        """Integrate t -> t + dt from the carrier state at t (or its input row:
+        :func:`~skijump.models.carrier_extrapolation.carrier_row`); returns the records at t + dt
+        and the events found."""
         model = self.model
         step = self._inner_airborne if self.phase_code == integ.AIRBORNE else self._inner
         n = max(1, math.ceil(dt / step - 1e-9))
