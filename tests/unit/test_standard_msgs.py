@@ -100,7 +100,7 @@ def test_a_known_pose_maps_to_the_published_transform_rep103() -> None:
 def test_odometry_twist_is_in_the_child_frame() -> None:
     """Yawed 90 deg (bow east) and moving north at 10 m/s: in S that is 10 m/s to port (-y_S)."""
     c = carrier_state((0.0, 0.0, 0.0), (0.0, 0.0, math.pi / 2), velocity=(10.0, 0.0, 0.0), omega=(0.0, 0.01, 0.0))
-    m = nested(S.odometry(5, S.CARRIER, S.carrier_pose(c)))
+    m = from_cdr(S.odometry(5, S.CARRIER, S.carrier_pose(c)), "nav_msgs/msg/Odometry")  # the bytes a bag records
     assert (m.header.frame_id, m.child_frame_id) == (S.WORLD_NED, S.CARRIER)
     lin = m.twist.twist.linear
     np.testing.assert_allclose((lin.x, lin.y, lin.z), (0.0, -10.0, 0.0), atol=1e-12)

@@ -157,9 +157,9 @@ def odometry_values(t_ns: int, pose: Pose) -> tuple[Any, ...]:
     return (*divmod(t_ns, NS_PER_S), *pose.position, *pose.q, *to_frame(pose.q, pose.velocity), *pose.omega)
 
 
-def odometry(t_ns: int, child: str, pose: Pose) -> Any:
-    """Pose of ``child`` in ``world_ned``; twist in ``child`` (:func:`odometry_values`), as a flat tuple."""
-    return ODOMETRY[child].message(*odometry_values(t_ns, pose))
+def odometry(t_ns: int, child: str, pose: Pose) -> bytes:
+    """Pose of ``child`` in ``world_ned``; twist in ``child`` (:func:`odometry_values`), as CDR bytes."""
+    return ODOMETRY[child].encode(*odometry_values(t_ns, pose))
 
 
 def carrier_pose(deck_state: Any) -> Pose:
@@ -259,8 +259,7 @@ class SceneStream:
             out += [(topics.TF_STATIC, encode(static_transforms(t_ns))), (topics.SCENE, encode(self.markers))]
         carrier, aircraft = carrier_pose(deck_state), aircraft_pose(aircraft_state)
         out += [(topics.TF, encode(poses(t_ns, carrier, aircraft))),
-                (topics.CARRIER_ODOM, ODOMETRY[CARRIER].encode(*odometry_values(t_ns, carrier))),
-                (topics.AIRCRAFT_ODOM, ODOMETRY[BODY].encode(*odometry_values(t_ns, aircraft)))]
+                (topics.CARRIER_ODOM, odometry(t_ns, CARRIER, carrier)), (topics.AIRCRAFT_ODOM, odometry(t_ns, BODY, aircraft))]
         if step % self.trace_steps == 0 or final:
             self.trace.append(Point._make(aircraft.position))
             out.append((topics.TRACE, encode(trace_marker(t_ns, self.trace))))
