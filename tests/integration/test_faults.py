@@ -237,8 +237,14 @@ def test_a_new_run_after_a_crash_is_not_affected_by_its_leftovers(tmp_path: Path
     run = Run(scenario, tmp_path / "crashed", domain_id)
     try:
         run.wait_for_step(20)
-        for pid in alive(tmp_path / "crashed"):
-            os.kill(int(pid), signal.SIGKILL)
+        # all at once: every process is frozen first, so that none sees another die (the launcher
+        # would recover the SIGKILLed recorder's bag, a node would close its bag on the SIGTERM
+        # the launcher's death sends), then killed
+        nodes = alive(tmp_path / "crashed")
+        os.killpg(run.proc.pid, signal.SIGSTOP)  # the launcher's own group: its nodes have their own sessions
+        for sig in (signal.SIGSTOP, signal.SIGKILL):
+            for pid in nodes:
+                os.kill(int(pid), sig)
         os.killpg(run.proc.pid, signal.SIGKILL)
         run.proc.wait()
     finally:
