@@ -245,3 +245,22 @@ def test_signing_refuses_a_message_that_has_a_run_id_or_a_tag_already() -> None:
     for ids in ({"run_id": "run-a"}, {"auth": "0" * 64}):
         with pytest.raises(ValueError, match="has a run id or a tag already"):
             signer.signed_cdr("/aircraft/state", flat._replace(**ids))
+
+
+def test_prepare_builds_the_protocol_encoders_before_their_first_use() -> None:
+    """A node prepares the protocol's types before the run (their encoders are generated on the
+    first encoding, which would otherwise fall in the run's first steps): after prepare, signing
+    one generates nothing more."""
+    from skijump_interfaces.msg import ClockStatus, StepAck, Tick
+
+    from skijump.nodes.auth import prepare
+
+    cache = typestore().cache
+    names = {f"skijump_interfaces/msg/{c.__name__}" for c in (Tick, StepAck, ClockStatus)}
+    for name in names:  # as in a new process (another test may have encoded them)
+        cache.pop(name, None)
+    prepare(Tick, StepAck, ClockStatus)
+    assert names <= set(cache)
+    before = dict(cache)
+    Signer(KEY, "0123456789abcdef").sign("/lockstep/ack", StepAck(participant="aircraft", step=3))
+    assert cache == before

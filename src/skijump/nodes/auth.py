@@ -111,6 +111,14 @@ def canonical(msg: Any) -> bytes:
         msg.auth = auth
 
 
+def prepare(*classes: Any) -> None:
+    """Build the encoders of these rclpy message classes (the protocol's: Tick, StepAck,
+    ClockStatus) now: rosbags generates a type's on its first canonical encoding, 7-10 ms a type
+    and ~0.1 s with the first of a process, which would otherwise fall in a run's first steps."""
+    for cls in classes:
+        canonical(cls())
+
+
 class _Mac:
     """HMAC-SHA256 (RFC 2104) under one key, of a topic and a message's canonical encoding: the
     tags of ``hmac.new(key, topic + NUL + encoded, sha256)``, with the hash states of the padded

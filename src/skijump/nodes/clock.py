@@ -30,7 +30,7 @@ from skijump_interfaces.srv import Register, StepN
 from std_srvs.srv import Trigger
 
 from skijump.nodes import topics
-from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, proof, scenario_hash, verify
+from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, new_run_id, prepare, proof, scenario_hash, verify
 from skijump.nodes.priority import use_normal, use_realtime
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, process_cpu_s, run_node
 from skijump.params import Config
@@ -87,6 +87,7 @@ class ClockNode(Completion, Node):
     def start(self) -> None:
         expected = ", ".join(self.core.expected)
         keyed = "authenticated with the run key" if self.signer.key is not None else "without a run key (not authenticated)"
+        prepare(Tick, StepAck, ClockStatus)  # their encoders, before the run (signing and verifying)
         freeze_heap()
         sched = use_realtime(self.cfg.realtime_priority)
         self.get_logger().info(f"run {self.signer.run_id}, {keyed}; {sched}; "

@@ -35,7 +35,7 @@ from skijump_interfaces.srv import Register
 
 from skijump.errors import LockstepError
 from skijump.nodes import topics
-from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, proof, scenario_hash, verify
+from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, prepare, proof, scenario_hash, verify
 from skijump.nodes.convert import enum_problem, stage_input, step_data, stream_messages
 from skijump.nodes.priority import realtime_participant, scheduling, use_normal, use_realtime
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, node_spec, peak_rss_mb, process_cpu_s
@@ -353,10 +353,12 @@ class LockstepNode(Completion, Node):
             handle()
 
     def warm_up(self) -> None:
-        """Decode and convert a default message of every data input, and encode one of every
-        output, once before the run: numba loads a converter's compiled code on its first call
-        (the carrier's rotation matrix; ~0.4 s, the first compiled call of a process), which would
-        otherwise delay the run's first step."""
+        """Decode and convert a default message of every data input, encode one of every
+        output and one of every protocol message, once before the run: numba loads a converter's
+        compiled code on its first call (the carrier's rotation matrix; ~0.4 s, the first compiled
+        call of a process), and rosbags generates a protocol type's encoder on its first use,
+        which would otherwise delay the run's first steps."""
+        prepare(Tick, StepAck, ClockStatus)
         for _topic, msgtype in self._data_inputs:
             decode(encode(default(msgtype)), msgtype)
         for msgtype, convert in self._converters:
