@@ -17,6 +17,7 @@ from skijump.nodes.convert import (
     aircraft_view,
     carrier_samples,
     carrier_view,
+    kinematics_to_msg,
     stage_input,
     step_data,
     stream_messages,
@@ -87,3 +88,21 @@ def test_views_hold_the_records_values_in_tuples(steps: list[StepOutputs]) -> No
                 assert np.asarray(b).tobytes() == a.tobytes()
             else:
                 assert type(a) is type(b) and (a == b or a != a)
+
+
+def test_the_carrier_nodes_blocks_give_the_in_process_deck_states_byte_for_byte(steps: list[StepOutputs]) -> None:
+    """The carrier node computes its motion in blocks of steps (CarrierStepper.rows) and builds each
+    message from its row: the same bytes as the in-process run's messages of the records, every
+    step, with blocks that start anywhere (the node's start at the step it needs)."""
+    from skijump.nodes.carrier import BLOCK_STEPS
+
+    stepper = STEPPERS["carrier"](load_scenario(SCENARIO))
+    dt = load_scenario(SCENARIO).sim.dt_s
+    got: list[bytes] = []
+    first = 0
+    for size in (1, BLOCK_STEPS, 7, len(steps)):  # blocks of several sizes, the last to the end
+        ks = range(first, min(first + size, len(steps)))
+        rows = stepper.rows(np.array(ks) * dt).tolist()
+        got += [codec.encode(kinematics_to_msg(k * dt, row, k)) for k, row in zip(ks, rows, strict=True)]
+        first = ks.stop
+    assert got == [b for out in steps for b in _wire(out, "carrier")]

@@ -156,6 +156,13 @@ def carrier_kinematics(re, im, omega, t, speed, h_cm, out):
     out[K_R:K_R + 9] = euler_to_matrix(ph, th, 0.0).ravel()
 
 
+@kernel
+def carrier_kinematics_at(re, im, omega, times, speed, h_cm, out):
+    """:func:`carrier_kinematics` at each of ``times`` (s), into the rows of ``out`` (len(times) x 30)."""
+    for i in range(times.shape[0]):
+        carrier_kinematics(re, im, omega, times[i], speed, h_cm, out[i])
+
+
 class CarrierMotion:
     """Seeded realization of the carrier's motion; :meth:`state` is a pure function of t."""
 
@@ -254,6 +261,16 @@ class CarrierMotion:
         return CarrierState(float(t), v[K_POS:K_POS + 3], v[K_VEL:K_VEL + 3], v[K_ACC:K_ACC + 3],
                             v[K_EULER:K_EULER + 3], v[K_RATE:K_RATE + 3], v[K_OMEGA:K_OMEGA + 3],
                             v[K_DOMEGA:K_DOMEGA + 3], v[K_R:K_R + 9].reshape(3, 3))
+
+    def kinematics(self, times: np.ndarray) -> np.ndarray:
+        """The motion at each of ``times`` (s) as :meth:`state` computes it (the same compiled
+        function, the same bits), one row a time: position, velocity, acceleration of S in I,
+        Euler angles, their rates, omega_S, its derivative, R_IS row-major (``K_*`` offsets, 30
+        floats). A node that publishes the motion of many steps computes them in one call."""
+        times = np.ascontiguousarray(times, dtype=float)
+        out = np.empty((times.shape[0], 30))
+        carrier_kinematics_at(self._re, self._im, self.omega, times, self.speed, self.cm_height_wl, out)
+        return out
 
     # -- statistics of the realization ----------------------------------------------------------
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from skijump.errors import LockstepError
 from skijump.models.carrier_extrapolation import motion_row
+from skijump.models.carrier_motion import K_ACC, K_DOMEGA, K_EULER, K_POS, K_R
 from skijump.models.frames import euler_quaternion, euler_to_matrix
 from skijump.models.states import (
     LAUNCH_ACTIONS,
@@ -96,13 +97,22 @@ def _floats(v: Any) -> Any:
 _DECK = _span(DeckState, "position_x", "angular_acceleration_z")  # the 25 floats of the motion
 
 
+def _deck(t: float, step: int, linear: Any, angular: Any) -> Any:
+    """The DeckState of ``linear`` (position, velocity, acceleration of S in I: 9 floats) and
+    ``angular`` (Euler angles, their rates, omega_S, its derivative: 12). The orientation is the
+    quaternion of the Euler angles (x, y, z, w; as /tf's): for display tools, the models use the angles."""
+    return DeckState._make((*stamp(t), "world", step, *linear, *euler_quaternion(*angular[0:3]), *angular, "", ""))
+
+
 def carrier_to_msg(c: CarrierState, step: int) -> Any:
-    """The orientation is the quaternion of the Euler angles (x, y, z, w; as /tf's): for display
-    tools, the models use the angles."""
-    euler = c.euler.tolist()
-    return DeckState._make((*stamp(c.t), "world", step, *c.position_I.tolist(), *c.velocity_I.tolist(),
-                            *c.acceleration_I.tolist(), *euler_quaternion(*euler), *euler, *c.euler_rate.tolist(),
-                            *c.omega_S.tolist(), *c.omega_dot_S.tolist(), "", ""))
+    return _deck(c.t, step, (*c.position_I.tolist(), *c.velocity_I.tolist(), *c.acceleration_I.tolist()),
+                 (*c.euler.tolist(), *c.euler_rate.tolist(), *c.omega_S.tolist(), *c.omega_dot_S.tolist()))
+
+
+def kinematics_to_msg(t: float, k: list[float], step: int) -> Any:
+    """The DeckState of a row of :meth:`~skijump.models.carrier_motion.CarrierMotion.kinematics` at
+    ``t`` (a list of floats): the message :func:`carrier_to_msg` gives of the state at ``t``."""
+    return _deck(t, step, k[K_POS:K_EULER], k[K_EULER:K_R])
 
 
 _DECK_EULER = _span(DeckState, "euler_x", "euler_z")
@@ -262,6 +272,7 @@ _DECK_LINEAR = _span(DeckState, "position_x", "acceleration_z")
 _DECK_ANGULAR = _span(DeckState, "euler_x", "angular_acceleration_z")
 assert [f[:-2] for f in DeckState._fields[_DECK_LINEAR] + DeckState._fields[_DECK_ANGULAR]][::3] == [
     "position", "velocity", "acceleration", "euler", "euler_rate", "angular_velocity", "angular_acceleration"]  # motion_row's M_* order
+assert (K_POS, K_ACC + 3, K_EULER, K_DOMEGA + 3) == (0, K_EULER, 9, K_R)  # the kinematics' rows: the same order, R_IS after
 
 
 def deck_row(m: Any, t: float) -> np.ndarray:

@@ -90,6 +90,11 @@ class CarrierStepper:
     def step(self, t: float) -> CarrierState:
         return self.motion.state(t)
 
+    def rows(self, times: np.ndarray) -> np.ndarray:
+        """What :meth:`step` gives at each of ``times``, as rows of floats in one call
+        (:meth:`~skijump.models.carrier_motion.CarrierMotion.kinematics`)."""
+        return self.motion.kinematics(times)
+
 
 class AirwakeStepper:
     """Wind at the aircraft's c.m.: ``step(t, aircraft, carrier) -> WindSample``."""
