@@ -164,11 +164,10 @@ _AIRCRAFT_PHASE = field_index(AircraftStateMsg.__msgtype__, "phase")
 
 
 def aircraft_to_msg(a: AircraftState, step: int, event_count: int = 0) -> Any:
-    return AircraftStateMsg._make((
-        *stamp(a.t), "carrier", step, PHASES.index(a.phase), *a.position_S.tolist(), *a.velocity_S.tolist(),
-        *a.euler_S.tolist(), *a.position_I.tolist(), *a.velocity_I.tolist(), *a.euler_I.tolist(), *a.omega_B.tolist(),
-        float(a.airspeed), float(a.alpha), float(a.beta), float(a.flight_path), float(a.load_factor),
-        float(a.height_above_deck), float(a.height_above_sea), bool(a.ready), event_count, "", ""))
+    """The record's vectors are tuples of floats (the stepper's records: ``records.aircraft_state``)."""
+    return AircraftStateMsg._make((*stamp(a.t), "carrier", step, PHASES.index(a.phase), *a.position_S, *a.velocity_S,
+                                   *a.euler_S, *a.position_I, *a.velocity_I, *a.euler_I, *a.omega_B, *a[9:16],
+                                   bool(a.ready), event_count, "", ""))
 
 
 _AIRCRAFT_SCALARS = _span(AircraftStateMsg, "airspeed", "ready")  # airspeed .. ready, the record's order

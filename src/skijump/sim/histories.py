@@ -9,6 +9,7 @@ each leg of the aircraft by name (``stroke_nose``, ``tyre_right_main``, ...; :da
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -33,9 +34,11 @@ UNITS = {
 }
 
 
-def _norm(v: np.ndarray) -> float:
-    """|v| of a float vector, as ``numpy.linalg.norm`` computes it (sqrt of v.v: the same bits)."""
-    return math.sqrt(v.dot(v))
+def _norm(v: Any) -> float:
+    """|v| of a float vector (an array or a tuple), as ``numpy.linalg.norm`` computes it (sqrt of
+    v.v: the same bits)."""
+    a = np.asarray(v, dtype=float)
+    return math.sqrt(a.dot(a))
 
 
 def leg_columns(legs: tuple[str, ...] | list[str]) -> list[str]:

@@ -12,9 +12,10 @@ from skijump.models.aircraft import dynamics as dyn
 from skijump.models.carrier_extrapolation import C_OMEGA, C_POS, C_R, C_VEL
 from skijump.models.states import AircraftState, GearLeg, GearState
 
-# derived values written by derived(): positions and velocities in I, Euler angles, heights, path angle
-(V_POS_I, V_VEL_I, V_EULER_S, V_EULER_I) = 0, 3, 6, 9
-V_H_DECK, V_H_SEA, V_GAMMA, V_WIDTH = 12, 13, 14, 15
+# the record's numbers written by values(), in AircraftState's order: position, velocity and Euler
+# angles relative to S, position, velocity and Euler angles in I, omega_B, then the scalars
+(V_POS_S, V_VEL_S, V_EULER_S, V_POS_I, V_VEL_I, V_EULER_I, V_OMEGA_B) = 0, 3, 6, 9, 12, 15, 18
+V_AIRSPEED, V_ALPHA, V_BETA, V_GAMMA, V_LOAD, V_H_DECK, V_H_SEA, V_WIDTH = 21, 22, 23, 24, 25, 26, 27, 28
 
 
 @kernel
@@ -25,9 +26,9 @@ def _euler(d, o):
 
 
 @kernel
-def derived(y, st, diag, n_legs, out):
-    """The record's derived values (V_* offsets, into ``out``) for state y at carrier stage st with
-    diagnostics diag."""
+def values(y, st, diag, n_legs, weight, out):
+    """The record's numbers (V_* offsets, into ``out``) for state y at carrier stage st with
+    diagnostics diag (``weight`` = M g, N, for the load factor)."""
     r0, r1, r2 = y[0], y[1], y[2]
     w0, w1, w2 = st[C_OMEGA], st[C_OMEGA + 1], st[C_OMEGA + 2]
     # v + omega_S x r, in S
@@ -35,10 +36,15 @@ def derived(y, st, diag, n_legs, out):
     u1 = y[4] + (w2 * r0 - w0 * r2)
     u2 = y[5] + (w0 * r1 - w1 * r0)
     for i in range(3):  # R_IS = R_SI^T
+        out[V_POS_S + i] = y[i]
+        out[V_VEL_S + i] = y[3 + i]
+        out[V_OMEGA_B + i] = y[10 + i]
         out[V_POS_I + i] = st[C_POS + i] + st[C_R + i] * r0 + st[C_R + 3 + i] * r1 + st[C_R + 6 + i] * r2
         out[V_VEL_I + i] = st[C_VEL + i] + st[C_R + i] * u0 + st[C_R + 3 + i] * u1 + st[C_R + 6 + i] * u2
     out[V_EULER_S], out[V_EULER_S + 1], out[V_EULER_S + 2] = _euler(diag, dyn.DG_R_SB)
     out[V_EULER_I], out[V_EULER_I + 1], out[V_EULER_I + 2] = _euler(diag, dyn.DG_R_IB)
+    out[V_AIRSPEED], out[V_ALPHA], out[V_BETA] = diag[dyn.DG_V], diag[dyn.DG_ALPHA], diag[dyn.DG_BETA]
+    out[V_LOAD] = -diag[dyn.DG_F_B + 2] / weight
     h_deck = math.inf
     for i in range(n_legs):  # lowest wheel over the deck: the largest penetration
         o = dyn.DG_LEGS + dyn.LD_WIDTH * i
@@ -51,27 +57,26 @@ def derived(y, st, diag, n_legs, out):
     out[V_GAMMA] = math.atan2(-vz, math.hypot(vx, vy)) if speed > 1e-9 else 0.0
 
 
+assert AircraftState._fields[2:9] == ("position_S", "velocity_S", "euler_S", "position_I", "velocity_I", "euler_I",
+                                      "omega_B")  # the V_* vectors' order
+assert AircraftState._fields[9:16] == ("airspeed", "alpha", "beta", "flight_path", "load_factor", "height_above_deck",
+                                       "height_above_sea")  # the V_* scalars' order
+
+
 def aircraft_state(t: float, phase: str, y: np.ndarray, stage: np.ndarray, diag: np.ndarray, n_legs: int,
                    weight: float, ready: bool) -> AircraftState:
-    """The aircraft's record at t (``weight`` = M g, N, for the load factor)."""
-    v = np.empty(V_WIDTH)
-    derived(y, stage, diag, n_legs, v)
-    s = y[0:13].copy()  # position, velocity, quaternion, omega_B: one copy, its parts viewed
-    d = diag.item
-    # positional, in AircraftState's field order (t, phase, position_S, velocity_S, euler_S, position_I,
-    # velocity_I, euler_I, omega_B, airspeed, alpha, beta, flight_path, load_factor, heights, ready)
-    return AircraftState(
-        t, phase, s[0:3], s[3:6], v[V_EULER_S:V_EULER_S + 3], v[V_POS_I:V_POS_I + 3], v[V_VEL_I:V_VEL_I + 3],
-        v[V_EULER_I:V_EULER_I + 3], s[10:13], d(dyn.DG_V), d(dyn.DG_ALPHA), d(dyn.DG_BETA), v.item(V_GAMMA),
-        -d(dyn.DG_F_B + 2) / weight, v.item(V_H_DECK), v.item(V_H_SEA), ready,
-    )
+    """The aircraft's record at t (``weight`` = M g, N, for the load factor); its vectors are
+    tuples of floats (the numbers in one compiled call, then one list)."""
+    out = np.empty(V_WIDTH)
+    values(y, stage, diag, n_legs, weight, out)
+    v = tuple(out.tolist())
+    return AircraftState._make((t, phase, v[0:3], v[3:6], v[6:9], v[9:12], v[12:15], v[15:18], v[18:21], *v[21:], ready))
 
 
 def gear_state(t: float, diag: np.ndarray, names: tuple[str, ...]) -> GearState:
     """The gear's record at t, legs ``names`` in the model's order."""
-    legs = []
-    for i, name in enumerate(names):
-        g = diag[dyn.DG_LEGS + dyn.LD_WIDTH * i:dyn.DG_LEGS + dyn.LD_WIDTH * (i + 1)].tolist()
-        legs.append(GearLeg(name, g[dyn.LD_STROKE], g[dyn.LD_RATE], g[dyn.LD_DEFLECTION], g[dyn.LD_NORMAL],
-                            g[dyn.LD_FRICTION], g[dyn.LD_STRUT], g[dyn.LD_CONTACT] != 0.0))
-    return GearState(t, tuple(legs))
+    w = dyn.LD_WIDTH
+    g = diag[dyn.DG_LEGS:dyn.DG_LEGS + w * len(names)].tolist()
+    return GearState(t, tuple(GearLeg(name, g[o + dyn.LD_STROKE], g[o + dyn.LD_RATE], g[o + dyn.LD_DEFLECTION],
+                                      g[o + dyn.LD_NORMAL], g[o + dyn.LD_FRICTION], g[o + dyn.LD_STRUT],
+                                      g[o + dyn.LD_CONTACT] != 0.0) for name, o in zip(names, range(0, w * len(names), w))))
