@@ -157,6 +157,22 @@ def test_a_template_gives_rosbags_bytes_for_any_numbers_and_fixed_strings(msgtyp
         assert _same(template.message(*values), flat)
 
 
+def test_element_templates_give_rosbags_bytes_of_a_sequence_of_messages() -> None:
+    # /tf's bytes from a template per transform: for random transforms (random frame ids, so the
+    # numbers' alignment varies with the strings' lengths before them) and counts, rosbags' bytes
+    rng = random.Random(5)
+    tf = "tf2_msgs/msg/TFMessage"
+    for _ in range(40):
+        msg = _nested(tf, rng)
+        elements = codec.layout(tf).cls._make(_flatten(msg, tf)).transforms
+        strings = [{"header_frame_id": e.header_frame_id, "child_frame_id": e.child_frame_id} for e in elements]
+        head, templates = codec.element_templates(tf, *strings)
+        parts = [t.encode(*(getattr(e, f) for f in t.fields)) for t, e in zip(templates, elements, strict=True)]
+        assert head + b"".join(parts) == to_cdr(msg)
+    with pytest.raises(SkijumpError, match="one field is a sequence of messages"):
+        codec.element_templates("nav_msgs/msg/Odometry")
+
+
 def _steps_at(lay: Any) -> list[tuple[Any, int]]:
     """Each step of a layout with the position of its first field."""
     out, at = [], 0

@@ -78,7 +78,8 @@ def test_a_known_pose_maps_to_the_published_transform_rep103() -> None:
     th, ph = math.radians(10.0), math.radians(3.0)
     c = carrier_state((100.0, 5.0, -2.0), (ph, th, 0.0))
     a = aircraft_state((50.0, 0.0, -30.0), (0.0, 0.0, 0.0))
-    both = nested(S.poses(0, S.carrier_pose(c), S.aircraft_pose(a))).transforms + nested(S.static_transforms(0)).transforms
+    poses = from_cdr(S.poses(0, S.carrier_pose(c), S.aircraft_pose(a)), "tf2_msgs/msg/TFMessage")  # the bytes a bag records
+    both = poses.transforms + nested(S.static_transforms(0)).transforms
     tf = {t.child_frame_id: t for t in both}
     assert {k: t.header.frame_id for k, t in tf.items()} == S.PARENT
     deck = tf[S.CARRIER].transform

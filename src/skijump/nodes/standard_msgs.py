@@ -19,8 +19,9 @@ child's origin in the parent frame and the rotation taking child components to p
 
 Every message is a flat tuple (:mod:`skijump.record.codec`), encoded by the codec; those of every
 step (/tf and the odometries) are built by position and computed in plain floats (the orientation
-as the quaternion of the Euler angles), the odometries' and the clock's bytes packed in one call
-each (:class:`~skijump.record.codec.Template`: their strings and covariances never change).
+as the quaternion of the Euler angles), the bytes of /tf's transforms, of the odometries and of
+the clock packed in one call each (:class:`~skijump.record.codec.Template`: their strings and
+covariances never change).
 
 Odometry (``/carrier/odom``, ``/aircraft/odom``): pose of the child frame in ``world_ned``, twist in
 the child frame (nav_msgs' convention): linear velocity ``R_SI v_I`` (``R_BI v_I``), angular velocity
@@ -39,7 +40,7 @@ from skijump.models.deck import Deck
 from skijump.models.frames import euler_quaternion
 from skijump.params import Config, Number, Section, load_data_file
 from skijump.record import topics
-from skijump.record.codec import Template, default, encode, field_span, flat_type
+from skijump.record.codec import Template, default, element_templates, encode, field_span, flat_type
 from skijump.record.messages import message_type
 from skijump.record.steptable import CLOCK_TYPE, TICK_TYPE
 from skijump.units import NS_PER_S
@@ -140,10 +141,18 @@ def transform(t_ns: int, parent: str, child: str, origin: Any, q_xyzw: Any) -> A
     return TransformStamped(*divmod(t_ns, NS_PER_S), parent, child, *origin, *q_xyzw)
 
 
-def poses(t_ns: int, carrier: Pose, aircraft: Pose) -> Any:
-    """/tf: the inertial poses of S (``world_ned -> carrier_frd``) and B (``world_ned -> base_link_frd``)."""
-    return TFMessage((transform(t_ns, WORLD_NED, CARRIER, carrier.position, carrier.q),
-                      transform(t_ns, WORLD_NED, BODY, aircraft.position, aircraft.q)))
+# /tf of every step: its two transforms' frame ids never change (a template each, after the count)
+_TF_HEAD, _TF_POSES = element_templates(TFMessage.__msgtype__, *({"header_frame_id": WORLD_NED, "child_frame_id": child}
+                                                                 for child in (CARRIER, BODY)))
+
+
+def poses(t_ns: int, carrier: Pose, aircraft: Pose) -> bytes:
+    """/tf: the inertial poses of S (``world_ned -> carrier_frd``) and B (``world_ned -> base_link_frd``),
+    as CDR bytes (each transform: stamp, the child's origin, the rotation x, y, z, w)."""
+    sec, nanosec = divmod(t_ns, NS_PER_S)
+    to_carrier, to_body = _TF_POSES
+    return (_TF_HEAD + to_carrier.encode(sec, nanosec, *carrier.position, *carrier.q)
+            + to_body.encode(sec, nanosec, *aircraft.position, *aircraft.q))
 
 
 # the odometry of each child frame: its frame ids and (zero) covariances are those of every step
@@ -258,7 +267,7 @@ class SceneStream:
         if step == 0:
             out += [(topics.TF_STATIC, encode(static_transforms(t_ns))), (topics.SCENE, encode(self.markers))]
         carrier, aircraft = carrier_pose(deck_state), aircraft_pose(aircraft_state)
-        out += [(topics.TF, encode(poses(t_ns, carrier, aircraft))),
+        out += [(topics.TF, poses(t_ns, carrier, aircraft)),
                 (topics.CARRIER_ODOM, odometry(t_ns, CARRIER, carrier)), (topics.AIRCRAFT_ODOM, odometry(t_ns, BODY, aircraft))]
         if step % self.trace_steps == 0 or final:
             self.trace.append(Point._make(aircraft.position))

@@ -415,23 +415,35 @@ class Template:
     ``fixed``: every string and sequence field of ``msgtype`` by flat name (numbers may be fixed
     too: their runs then go out with the fixed parts); the others, the *values*, are given to
     :meth:`encode` and :meth:`message` in the type's field order (:attr:`fields`).
-    ``encode(*values) == encode(message(*values))`` (``tests/unit/test_codec.py``)."""
+    ``encode(*values) == encode(message(*values))`` (``tests/unit/test_codec.py``).
 
-    def __init__(self, msgtype: str, **fixed: Any) -> None:
+    ``element_at``: the bytes of the message as an element of a sequence that starts at that
+    offset of its message's CDR (after the encapsulation header, which these bytes do not hold):
+    the alignment of its numbers depends on it. Such elements' bytes, one after the other, after
+    the bytes before them (:func:`element_templates`), are the message with the sequence."""
+
+    def __init__(self, msgtype: str, element_at: int | None = None, **fixed: Any) -> None:
         lay = layout(msgtype)
         unknown = sorted(set(fixed) - set(lay.fields))
         if unknown:
             raise SkijumpError(f"{msgtype} has no field(s) {', '.join(unknown)}")
         self.msgtype = msgtype
         self._sample = lay.cls._make(lay.defaults)._replace(**fixed)
-        data = encode(self._sample)
+        if element_at is None:
+            data, pos = encode(self._sample), 0  # pos: in the message (after the encapsulation header)
+        else:
+            out = bytearray(_HEADER_LE) + bytes(element_at)
+            lay.element_encoder(self._sample, out)
+            data, pos = bytes(out), element_at
+        # done: bytes of ``data`` in the format so far (the bytes given start at start_at)
+        done = start_at = 0 if element_at is None else 4 + element_at
         self.fields = tuple(f for f in lay.fields if f not in fixed)
         self._at = tuple(lay.fields.index(f) for f in self.fields)
         # the whole message's format, its constant parts, the arguments of its one call in order
         fmt: list[str] = ["<"]
         consts: list[bytes] = []
         args: list[str] = []
-        pos = done = i = 0  # pos: in the message (after the encapsulation header); done: bytes in the format so far
+        i = 0
         for step in lay.steps:
             kind, names = step[0], lay.fields[i:i + (step[3] if step[0] == _RUN else 1)]
             size = _fixed_size(step, [getattr(self._sample, n) for n in names], pos)
@@ -457,11 +469,12 @@ class Template:
             args.append(f"C{len(consts)}")
             consts.append(data[done:])
         self._struct = struct.Struct("".join(fmt))
+        self.size = self._struct.size  # bytes of every message (or element) it gives
         namespace: dict[str, Any] = {"S": self._struct.pack, **{f"C{k}": c for k, c in enumerate(consts)}}
         values = ", ".join(f"v{k}" for k in range(len(self.fields)))
         exec(compile(f"def f({values}):\n    return S({', '.join(args)})", f"<codec template {msgtype}>", "exec"), namespace)
         self.encode: Callable[..., bytes] = namespace["f"]
-        if self.encode(*(getattr(self._sample, f) for f in self.fields)) != data:
+        if self.encode(*(getattr(self._sample, f) for f in self.fields)) != data[start_at:]:
             raise SkijumpError(f"{msgtype}: the template's bytes differ from the encoder's")  # a layout not handled here
 
     def message(self, *values: Any) -> Any:
@@ -470,6 +483,22 @@ class Template:
         for k, v in zip(self._at, values, strict=True):
             merged[k] = v
         return tuple.__new__(type(self._sample), merged)
+
+
+def element_templates(msgtype: str, *elements: dict[str, Any]) -> tuple[bytes, tuple[Template, ...]]:
+    """For messages of ``msgtype``, whose one field is a sequence of messages, with
+    ``len(elements)`` of them, element i fixing the strings and sequences ``elements[i]``: (the
+    bytes before the elements, the encapsulation header and their count; a :class:`Template` of
+    each element at its place). A message's bytes are ``head + b"".join(templates[i].encode(*values_i))``
+    (``tests/unit/test_codec.py``)."""
+    lay = layout(msgtype)
+    if len(lay.steps) != 1 or lay.steps[0][0] != _SEQ_MSG:
+        raise SkijumpError(f"{msgtype}: element templates need a message whose one field is a sequence of messages")
+    sub, templates, at = lay.steps[0][1].msgtype, [], 4  # the first element after the count
+    for fixed in elements:
+        templates.append(Template(sub, element_at=at, **fixed))
+        at += templates[-1].size
+    return _HEADER_LE + struct.pack("<I", len(elements)), tuple(templates)
 
 
 def _fixed_size(step: tuple[Any, ...], values: list[Any], pos: int) -> int:
