@@ -58,6 +58,23 @@ def test_a_floor_participant_has_the_real_nodes_inputs_and_outputs(kind: str, tm
         rclpy.try_shutdown()
 
 
+@pytest.mark.parametrize("scenario_file", ["paper_sea_state_4.yaml", "mig29k_vikramaditya.yaml"])
+def test_the_floors_gear_state_moves_as_many_bytes_as_the_runs(scenario_file: str) -> None:
+    # the run's gear message of step 0 (built as the aircraft node builds it) against the floor's:
+    # the same legs by name, and the same CDR size once the run's header frame id is blanked (every
+    # number is of fixed size: only the sequence's length and the strings can make them differ)
+    from skijump.nodes.convert import gear_to_msg
+    from skijump.nodes.floor import shaped
+    from skijump.record.codec import encode
+    from skijump.sim.steppers import AircraftStepper
+
+    scenario = load_scenario(ROOT / "scenarios" / scenario_file)
+    run = gear_to_msg(AircraftStepper(scenario).initial()[1], 0)
+    floor = shaped("skijump_interfaces/msg/GearState", scenario)
+    assert [leg.name for leg in floor.legs] == [leg.name for leg in run.legs] and len(run.legs) >= 3
+    assert len(encode(floor)) == len(encode(run._replace(header_frame_id="")))
+
+
 def test_the_floor_of_the_default_scenario_runs_every_step(tmp_path: Path, domain_id: int) -> None:
     import subprocess
 

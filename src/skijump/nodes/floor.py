@@ -3,9 +3,12 @@
 For a node of a given kind it subscribes to the same inputs, with the same step lags, and publishes
 messages of the same types on the same topics, at the same steps, as the real node, but computes
 nothing: every output is the message type's default flat tuple (:mod:`skijump.record.codec`) with
-its ``step`` (and header stamp) set, and signed like any other. ``./skijump bench run`` runs the floor beside the real run
-(``python -m skijump.tools.launcher SCENARIO --floor``): the real run's wall time over the floor's
-is the share the models add to the messaging.
+its ``step`` (and header stamp) set, and signed like any other. Its sequences have the run's
+lengths (:func:`shaped`: the gear state one leg per leg of the scenario's aircraft), so that the
+floor moves as many bytes and nested messages as the run: only the numbers are zero (the strings
+that vary, a command's reason, are empty). ``./skijump bench run`` runs the floor beside the real
+run (``python -m skijump.tools.launcher SCENARIO --floor``): the real run's wall time over the
+floor's is the share the models add to the messaging.
 
 The graph, kind by kind, is :data:`GRAPH`, the one place it is written down for the floor.
 
@@ -18,6 +21,7 @@ import argparse
 from dataclasses import dataclass
 from typing import Any
 
+from skijump.models.gear import leg_names
 from skijump.nodes.participant import LockstepNode
 from skijump.nodes.recorder import DERIVED_QOS, DerivedPublisher
 from skijump.nodes.runtime import node_spec, run_node
@@ -60,13 +64,25 @@ GRAPH: dict[str, FloorStage] = {
 }
 
 
+_GEAR_STATE, _GEAR_LEG = "skijump_interfaces/msg/GearState", "skijump_interfaces/msg/GearLeg"
+
+
+def shaped(msgtype: str, scenario: Config) -> Any:
+    """The default message of ``msgtype`` with the run's sequence lengths: a GearState has a leg
+    (zeros, the leg's name) per leg of the scenario's aircraft, as the aircraft node's have."""
+    msg = default(msgtype)
+    if msgtype == _GEAR_STATE:
+        msg = msg._replace(legs=tuple(default(_GEAR_LEG)._replace(name=n) for n in leg_names(scenario.aircraft.gear)))
+    return msg
+
+
 class FloorNode(LockstepNode):
     def __init__(self, name: str, scenario: Config, kind: str) -> None:
         super().__init__(name, scenario)
         self.floor = GRAPH[kind]
         for input_name, topic, msgtype, on_final, bundled in self.floor.inputs:
             self.add_input(input_name, msgtype, topic, 0, on_final, bundled)
-        self.outputs = [(self.create_output(t, m) if t in STREAM_OF_TOPIC else DerivedPublisher(self, t), m, t)
+        self.outputs = [(self.create_output(t, m) if t in STREAM_OF_TOPIC else DerivedPublisher(self, t), shaped(m, scenario), t)
                         for t, m in self.floor.outputs]
 
     def on_registered(self) -> None:
@@ -75,8 +91,7 @@ class FloorNode(LockstepNode):
 
     def _publish(self, step: int) -> None:
         sec, nanosec = divmod(step * self._dt_ns, NS_PER_S)
-        for pub, msgtype, topic in self.outputs:
-            msg = default(msgtype)  # a flat tuple, as the nodes' streams and the recorder's per-step messages
+        for pub, msg, topic in self.outputs:  # flat tuples, as the nodes' streams and the recorder's per-step messages
             fields = msg._fields
             if "step" in fields:
                 msg = msg._replace(step=step)
