@@ -8,7 +8,18 @@ import numpy as np
 import pytest
 
 from skijump.errors import ConfigError
-from skijump.models.airwake import FT, SPEC, Airwake
+from skijump.models.airwake import (
+    COMPONENTS,
+    FT,
+    ROW_COMPONENTS,
+    ROW_OVER_DECK,
+    ROW_POINT,
+    ROW_TOTAL,
+    ROW_TOTAL_S,
+    ROW_WIDTH,
+    SPEC,
+    Airwake,
+)
 from skijump.models.carrier_motion import SPEC as CARRIER_SPEC
 from skijump.models.carrier_motion import CarrierMotion
 from skijump.models.deck import SPEC as DECK_SPEC
@@ -52,6 +63,28 @@ def test_components_sum_to_total_and_names():
     w = aw.wind(4.0, at(cs, 175.0), cs)
     assert set(w.components_I) == {"natural", "free_air", "steady", "periodic", "random", "bow_gust"}
     np.testing.assert_allclose(sum(w.components_I.values()), w.total_I, atol=1e-12)
+
+
+def test_a_samples_row_is_the_wind_at_the_point_in_both_frames_with_the_speed_over_the_deck():
+    # sample() (one compiled call: R_IS from the Euler angles) against wind() (the same kernel for
+    # the components) and numpy for the rest: the same components and total bit for bit, the total
+    # in S as R_IS^T total and the speed over the deck as |v_carrier - total| (to rounding: 1e-12 m/s
+    # of winds of ~10 m/s), at points over the deck and ahead of the bow, on a moving carrier
+    aw = make()
+    cm = CarrierMotion.from_config(CARRIER_SPEC.validate({}, "carrier"), seed=2)
+    for t, x in ((0.0, -50.0), (4.0, 175.0), (9.5, 260.0)):
+        cs = cm.state(t)
+        p = at(cs, x)
+        w, s = aw.wind(t, p, cs), aw.sample(t, p, cs)
+        row = s.row
+        assert row.shape == (ROW_WIDTH,) and s.t == t and s.components_I == {}
+        assert row[ROW_POINT:ROW_POINT + 3].tobytes() == p.tobytes()
+        assert s.total_I.tobytes() == w.total_I.tobytes() == row[ROW_TOTAL:ROW_TOTAL + 3].tobytes()
+        parts = np.concatenate([w.components_I[n] for n in COMPONENTS])
+        assert row[ROW_COMPONENTS:ROW_OVER_DECK].tobytes() == parts.tobytes()
+        np.testing.assert_allclose(row[ROW_TOTAL_S:ROW_TOTAL_S + 3], cs.R_IS.T @ w.total_I, rtol=0, atol=1e-12)
+        assert row[ROW_OVER_DECK] == pytest.approx(np.linalg.norm(cs.velocity_I - w.total_I), rel=0, abs=1e-12)
+        assert np.linalg.norm(w.total_I) > 1.0  # a wind, not zeros
 
 
 def test_deterministic_and_order_independent():

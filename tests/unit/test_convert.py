@@ -16,7 +16,6 @@ from skijump.nodes.convert import (
     VIEWS,
     aircraft_view,
     carrier_samples,
-    carrier_view,
     kinematics_to_msg,
     stage_input,
     step_data,
@@ -77,7 +76,7 @@ def test_a_stepper_fed_as_a_node_computes_the_in_process_outputs_bit_for_bit(sta
 def test_views_hold_the_records_values_in_tuples(steps: list[StepOutputs]) -> None:
     # the views are the records' values (float64 to float64), component for component
     out = steps[len(steps) // 2]
-    for view, stream in ((aircraft_view, "aircraft"), (carrier_view, "carrier"), (carrier_samples, "carrier")):
+    for view, stream in ((aircraft_view, "aircraft"), (carrier_samples, "carrier")):
         (raw,) = _wire(out, stream)
         msg = codec.decode(raw, STREAM[stream].msgtype)
         record, seen = FROM_MSG[stream](msg, out.t), view(msg, out.t)

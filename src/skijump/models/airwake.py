@@ -58,6 +58,7 @@ import numpy as np
 from skijump.compiled import kernel, specialization
 from skijump.errors import ConfigError
 from skijump.models.deck import Deck
+from skijump.models.frames import euler_to_matrix
 from skijump.models.states import CarrierState, WindSample
 from skijump.models.turbulence import GridProcess, grid_sample
 from skijump.params import Choice, Number, Section, Vector
@@ -72,8 +73,9 @@ SCALES = Section(
 )
 
 AIRWAKE_MODELS: dict[str, Any] = {}
-"""Airwake model registry: name -> class with ``from_config(cfg, deck, ship_speed, seed, pitch)`` and
-``wind(t, point_I, carrier)`` (filled below: "mil_f_8785c"; :func:`register_airwake_model` adds one)."""
+"""Airwake model registry: name -> class with ``from_config(cfg, deck, ship_speed, seed, pitch)``,
+``wind(t, point_I, carrier)`` and ``sample(t, point_I, carrier)`` (the wind with its row: ROW_*)
+(filled below: "mil_f_8785c"; :func:`register_airwake_model` adds one)."""
 
 
 def register_airwake_model(name: str, cls: Any) -> None:
@@ -219,6 +221,32 @@ def wind_components(K, t, p, R_IS, pos_I, out):
         out[6, i] = out[0, i] + out[1, i] + out[2, i] + out[3, i] + out[4, i] + out[5, i]
 
 
+# A wind sample's row (:meth:`Airwake.sample`), the numbers of a Wind message in its order: the
+# point (I, m), the total (I, m/s), the total in S (R_SI total), the six components (I, COMPONENTS
+# order), the speed of the air over the deck |v_carrier_I - total_I| (m/s)
+ROW_POINT, ROW_TOTAL, ROW_TOTAL_S, ROW_COMPONENTS, ROW_OVER_DECK = 0, 3, 6, 9, 9 + 3 * len(COMPONENTS)
+ROW_WIDTH = ROW_OVER_DECK + 1
+
+
+@kernel
+def wind_row(K, t, px, py, pz, ox, oy, oz, phi, theta, psi, vx, vy, vz, row):
+    """The wind at point (px, py, pz) (I, m) at time t (s), the carrier's origin at (ox, oy, oz)
+    (I, m) with Euler angles (phi, theta, psi) (rad, R_IS = euler_to_matrix) and velocity
+    (vx, vy, vz) (I, m/s), into ``row`` (ROW_WIDTH floats: ROW_* order)."""
+    R = euler_to_matrix(phi, theta, psi)
+    out = np.empty((7, 3))
+    wind_components(K, t, np.array((px, py, pz)), R, np.array((ox, oy, oz)), out)
+    row[ROW_POINT], row[ROW_POINT + 1], row[ROW_POINT + 2] = px, py, pz
+    tx, ty, tz = out[6, 0], out[6, 1], out[6, 2]
+    for i in range(3):
+        row[ROW_TOTAL + i] = out[6, i]
+        row[ROW_TOTAL_S + i] = R[0, i] * tx + R[1, i] * ty + R[2, i] * tz
+    for k in range(6):
+        for i in range(3):
+            row[ROW_COMPONENTS + 3 * k + i] = out[k, i]
+    row[ROW_OVER_DECK] = math.sqrt((vx - tx) ** 2 + (vy - ty) ** 2 + (vz - tz) ** 2)
+
+
 class Airwake:
     """Deterministic, seeded wind field near the carrier (see module docstring)."""
 
@@ -277,6 +305,7 @@ class Airwake:
         self._point, self._origin, self._R = np.empty(3), np.empty(3), np.empty((3, 3))
         self._wind_components = specialization(wind_components, self.kernel, 0.0, self._point, self._R, self._origin,
                                                np.empty((7, 3)))
+        self._wind_row: Any = specialization(wind_row, self.kernel, *[0.0] * 13, np.empty(ROW_WIDTH))
 
     @classmethod
     def from_config(cls, cfg, deck: Deck, ship_speed: float, seed: int,
@@ -310,6 +339,16 @@ class Airwake:
         out = np.empty((7, 3))
         self._wind_components(self.kernel, float(t), self._point, self._R, self._origin, out)
         return WindSample(float(t), out[6], dict(zip(COMPONENTS, out[:6], strict=True)))
+
+    def sample(self, t: float, point_I, carrier: CarrierState) -> WindSample:
+        """The wind at point_I (m, I) at time t (s) with its row (``WindSample.row``: the point, the
+        total in I and S, the components, the speed over the deck), in one compiled call: the
+        carrier's position, Euler angles and velocity are read (its ``R_IS`` is not: the call
+        computes it from the angles). The total is a view of the row; the components are in the
+        row only (``components_I`` is empty)."""
+        row = np.empty(ROW_WIDTH)
+        self._wind_row(self.kernel, float(t), *point_I, *carrier.position_I, *carrier.euler, *carrier.velocity_I, row)
+        return WindSample(float(t), row[ROW_TOTAL:ROW_TOTAL + 3], {}, row)
 
     def wind_over_deck(self) -> float:
         """Mean wind over deck WOD (m/s): ship speed relative to the natural wind, horizontal."""

@@ -40,12 +40,15 @@ class WindSample(NamedTuple):
 
     ``total_I`` is the velocity of the air relative to the Earth in frame I; the aircraft's air-
     relative velocity is ``v_aircraft_I - total_I``. ``components_I`` holds each contribution
-    (names: "natural", "free_air", "steady", "periodic", "random", "bow_gust"), summing to total.
+    (names: "natural", "free_air", "steady", "periodic", "random", "bow_gust"), summing to total;
+    a sample with a ``row`` (the airwake stage's: :meth:`skijump.models.airwake.Airwake.sample`)
+    holds them there instead, with the point, the total in S and the speed over the deck.
     """
 
     t: float
     total_I: Vec
     components_I: dict[str, Vec] = {}  # noqa: RUF012  (never mutated)
+    row: Vec | None = None  # the sample as a Wind message's numbers (skijump.models.airwake.ROW_*), if sampled so
 
     def in_frame(self, R_XI: Vec) -> Vec:
         """The total wind in another frame X given ``R_XI``."""

@@ -9,13 +9,13 @@ decode them without message objects, and the analysis reads a bag's messages the
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
 
 from skijump.errors import LockstepError
+from skijump.models.airwake import COMPONENTS, ROW_COMPONENTS, ROW_TOTAL, ROW_WIDTH
 from skijump.models.carrier_extrapolation import motion_row
 from skijump.models.carrier_motion import K_ACC, K_DOMEGA, K_EULER, K_POS, K_R
 from skijump.models.frames import euler_quaternion, euler_to_matrix
@@ -88,11 +88,6 @@ def _span(cls: Any, first: str, last: str) -> slice:
     return field_span(cls.__msgtype__, first, last)
 
 
-def _floats(v: Any) -> Any:
-    """A vector's components as floats: a view's tuple as it is, a record's array as a list."""
-    return v if type(v) is tuple else v.tolist()
-
-
 # -- carrier ----------------------------------------------------------------------------------------
 _DECK = _span(DeckState, "position_x", "angular_acceleration_z")  # the 25 floats of the motion
 
@@ -131,30 +126,25 @@ def carrier_from_msg(m: Any, t: float) -> CarrierState:
 _WIND_TOTAL = _span(Wind, "total_x", "total_z")
 _WIND_PARTS = _span(Wind, "natural_x", "bow_gust_z")
 assert [f[:-2] for f in Wind._fields[_WIND_PARTS]][::3] == list(WIND_FIELDS.values())
-_NO_WIND = (0.0, 0.0, 0.0)
+assert tuple(WIND_FIELDS) == COMPONENTS  # the row's components: the message's order
 
 
-def wind_to_msg(w: WindSample, step: int, point_I: np.ndarray, carrier: CarrierState) -> Any:
-    """The wind message; its deck-frame total (``R_SI total``) and the speed of the air over the deck
-    (``|v_carrier - total|``) are computed here, in plain floats (numpy's per-call cost is most of
-    such a small product's)."""
-    tx, ty, tz = total = w.total_I.tolist()
-    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = carrier.R_IS.tolist()
-    vx, vy, vz = _floats(carrier.velocity_I)
-    comps = w.components_I
-    parts = [x for name in WIND_FIELDS for x in (comps[name].tolist() if name in comps else _NO_WIND)]
-    return Wind._make((*stamp(w.t), "world", step, *_floats(point_I), *total,
-                       a0 * tx + b0 * ty + c0 * tz, a1 * tx + b1 * ty + c1 * tz, a2 * tx + b2 * ty + c2 * tz, *parts,
-                       math.sqrt((vx - tx) ** 2 + (vy - ty) ** 2 + (vz - tz) ** 2), "", ""))
+_WIND_ROW = _span(Wind, "point_x", "wind_over_deck")  # the numbers of a sample's row, in its order
+assert len(range(*_WIND_ROW.indices(len(Wind._fields)))) == ROW_WIDTH
+assert (_WIND_TOTAL.start - _WIND_ROW.start, _WIND_PARTS.start - _WIND_ROW.start) == (ROW_TOTAL, ROW_COMPONENTS)
 
 
-_WIND = slice(_WIND_TOTAL.start, _WIND_PARTS.stop)  # total, total in S, the components: one array
-_PARTS_AT = _WIND_PARTS.start - _WIND_TOTAL.start
+def wind_to_msg(w: WindSample, step: int) -> Any:
+    """The wind message of a sample with its row (the airwake stage's:
+    :meth:`~skijump.models.airwake.Airwake.sample`)."""
+    assert w.row is not None, "a wind message is made of a sample with its row (Airwake.sample)"
+    return Wind._make((*stamp(w.t), "world", step, *w.row.tolist(), "", ""))
 
 
 def wind_from_msg(m: Any, t: float) -> WindSample:
-    v = np.array(m[_WIND])
-    return WindSample(t, v[0:3], {n: v[_PARTS_AT + 3 * i:_PARTS_AT + 3 * i + 3] for i, n in enumerate(WIND_FIELDS)})
+    """The sample of a Wind message, as the airwake stage made it: its row, the total a view of it."""
+    v = np.array(m[_WIND_ROW])
+    return WindSample(t, v[ROW_TOTAL:ROW_TOTAL + 3], {}, v)
 
 
 # -- aircraft and gear --------------------------------------------------------------------------------
@@ -254,15 +244,9 @@ def aircraft_view(m: Any, t: float) -> AircraftState:
                                 m[e], m[f], m[g], *m[_AIRCRAFT_SCALARS]))
 
 
-def carrier_view(m: Any, t: float) -> CarrierState:
-    """The carrier state of a DeckState message, its vectors tuples (``R_IS`` the array)."""
-    a, b, c, d, e, f, g = _DECK_VECTORS
-    euler = m[d]
-    return CarrierState._make((t, m[a], m[b], m[c], euler, m[e], m[f], m[g], euler_to_matrix(*euler)))
-
-
 def carrier_samples(m: Any, t: float) -> CarrierState:
-    """The carrier state of a DeckState message as the LSO samples it: vectors tuples, no ``R_IS`` (None)."""
+    """The carrier state of a DeckState message as the LSO and the airwake read it: vectors tuples,
+    no ``R_IS`` (None; the airwake's compiled call computes it from the Euler angles)."""
     a, b, c, d, e, f, g = _DECK_VECTORS
     return CarrierState._make((t, m[a], m[b], m[c], m[d], m[e], m[f], m[g], None))
 
@@ -292,13 +276,13 @@ def wind_total(m: Any, t: float) -> WindSample:
 
 
 # (stage, stream) -> the view that stage's stepper is given of the stream (the others: FROM_MSG):
-# the aircraft state is read by component (pilot, LSO) or copied (airwake), as is the carrier state
-# by the LSO (not its rotation matrix) and the airwake (which copies R_IS); the aircraft reads only
+# the aircraft state is read by component (pilot, LSO, airwake), as is the carrier state by the LSO
+# and the airwake (not its rotation matrix: the airwake's compiled call computes it); the aircraft reads only
 # the total wind and the pilot's stick and throttle, and hands the carrier state to its compiled
 # core as the core's input row
 VIEWS: dict[tuple[str, str], Callable[[Any, float], Any]] = {
     ("airwake", "aircraft"): aircraft_view, ("pilot", "aircraft"): aircraft_view, ("lso", "aircraft"): aircraft_view,
-    ("airwake", "carrier"): carrier_view, ("lso", "carrier"): carrier_samples,
+    ("airwake", "carrier"): carrier_samples, ("lso", "carrier"): carrier_samples,
     ("aircraft", "wind"): wind_total, ("aircraft", "pilot"): as_message, ("aircraft", "carrier"): deck_row,
 }
 
@@ -313,7 +297,7 @@ def stage_input(stage: str, stream: str) -> Callable[[Any, float], Any]:
 # (the wind message carries the point and deck it was sampled for; the aircraft state announces its events)
 TO_MSG: dict[str, Callable[[Any, int, Mapping[str, Any]], Any]] = {
     "carrier": lambda v, k, d: carrier_to_msg(v, k),
-    "wind": lambda v, k, d: wind_to_msg(v, k, d["aircraft"].position_I, d["carrier"]),
+    "wind": lambda v, k, d: wind_to_msg(v, k),
     "pilot": lambda v, k, d: pilot_to_msg(v, k),
     "command": lambda v, k, d: command_to_msg(v, k),
     "lso_status": lambda v, k, d: lso_status_to_msg(v, k),

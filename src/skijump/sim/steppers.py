@@ -97,13 +97,14 @@ class CarrierStepper:
 
 
 class AirwakeStepper:
-    """Wind at the aircraft's c.m.: ``step(t, aircraft, carrier) -> WindSample``."""
+    """Wind at the aircraft's c.m.: ``step(t, aircraft, carrier) -> WindSample`` with its row (the
+    Wind message's numbers: :meth:`~skijump.models.airwake.Airwake.sample`)."""
 
     def __init__(self, scenario, world: World | None = None) -> None:
         self.airwake = (world or World(scenario)).airwake
 
     def step(self, t: float, aircraft: AircraftState, carrier: CarrierState) -> WindSample:
-        return self.airwake.wind(t, aircraft.position_I, carrier)
+        return self.airwake.sample(t, aircraft.position_I, carrier)
 
 
 class PilotStepper:
