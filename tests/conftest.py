@@ -13,13 +13,25 @@ import pytest
 from skijump.tools.shm import clean_leftovers
 
 _counter = itertools.count()
+# the domain ids tests use: 1..101, those whose ports lie below Linux's ephemeral range (32768 and
+# up; ROS 2's "About Domain ID"): above 101 a socket any process binds to port 0 can take one of
+# the domain's well-known ports, and discovery then fails at random (seen: consoles and a second
+# launcher that never met the run's nodes). 0 is left to the user's own runs.
+DOMAINS = range(1, 102)
 
 
 @pytest.fixture
 def domain_id() -> int:
-    """A ROS_DOMAIN_ID for one test: distinct within this pytest run and, through the process id,
-    unlikely to meet another run's (concurrent pytest runs on the machine use other offsets)."""
-    return 100 + (os.getpid() * 7 + next(_counter)) % 130
+    """A ROS_DOMAIN_ID for one test: distinct within this pytest run (up to len(DOMAINS) tests) and,
+    offset by the process id, unlikely to meet a concurrent pytest run's."""
+    return DOMAINS[(os.getpid() * 7 + next(_counter)) % len(DOMAINS)]
+
+
+@pytest.fixture
+def far_domain_id(domain_id: int) -> int:
+    """A second domain id for a test that runs two: half of DOMAINS away from ``domain_id`` (far
+    from the ids of the tests around it in this pytest run)."""
+    return DOMAINS[(DOMAINS.index(domain_id) + len(DOMAINS) // 2) % len(DOMAINS)]
 
 
 @pytest.fixture(scope="session")

@@ -14,10 +14,10 @@ from rosrun import env_for, probe_log, probe_scenario, write_scenario
 from skijump.tools.launcher import NETWORK_PROFILE, node_env
 
 
-def test_two_runs_on_different_domains_never_cross_talk(tmp_path: Path, domain_id: int) -> None:
+def test_two_runs_on_different_domains_never_cross_talk(tmp_path: Path, domain_id: int, far_domain_id: int) -> None:
     """Same node names, same topics, overlapping in time (paced), different domain ids and step
     counts: each probe sees exactly its own run's ticks, each clock only its own participants."""
-    other = 100 + (domain_id - 100 + 65) % 130  # far from the fixture's neighbours in this pytest run
+    other = far_domain_id
     runs = {}
     for dom, end in ((domain_id, 3.0), (other, 2.0)):
         sc = write_scenario(tmp_path / f"s{dom}.yaml", probe_scenario(2, end_time_s=end, mode="paced", rate=1.0))

@@ -61,3 +61,18 @@ def test_the_top_level_help_lists_every_command_without_loading_the_models() -> 
     listed = "\n".join(help_text)
     for name in [n for n, *_ in cli.TOOL_COMMANDS] + ["run", "bag", "key", "env-plot", "check", "clock", "bench"]:
         assert f"    {name} " in listed or f"    {name}\n" in listed, name
+
+
+def test_a_domain_id_whose_ports_reach_the_ephemeral_range_is_warned_of() -> None:
+    # RTPS ports of domain d (PB 7400, DG 250, PG 2): discovery multicast 7400 + 250 d, unicast
+    # 7400 + 250 d + 10 + 2 p and + 11 + 2 p for participant p; Linux hands out ports from 32768 up
+    # (ip_local_port_range's default) to sockets bound to port 0. A domain is safe when its ports
+    # for 50 participants (a run, its consoles and tools) stay below that; the launcher warns of the others.
+    from skijump.tools.launcher import domain_warning
+
+    for d in range(233):
+        highest = 7400 + 250 * d + 11 + 2 * 49
+        warning = domain_warning(d)
+        assert (warning is None) == (highest < 32768), d
+        if warning is not None:
+            assert f"ROS_DOMAIN_ID {d} is above 101" in warning and "[0, 101]" in warning
