@@ -131,11 +131,12 @@ def harmonic_sums(re, im, omega, t):
 # carrier_kinematics() output: position, velocity, acceleration of S in I; Euler angles, rates;
 # omega_S and its derivative; R_IS (row-major)
 K_POS, K_VEL, K_ACC, K_EULER, K_RATE, K_OMEGA, K_DOMEGA, K_R = 0, 3, 6, 9, 12, 15, 18, 21
+K_WIDTH = K_R + 9  # floats of a row (R_IS row-major last)
 
 
 @kernel
 def carrier_kinematics(re, im, omega, t, speed, h_cm, out):
-    """The carrier's motion at t (K_* offsets, into ``out``, 30 floats) from the harmonic
+    """The carrier's motion at t (K_* offsets, into ``out``, K_WIDTH floats) from the harmonic
     coefficients (module docstring)."""
     v = harmonic_sums(re, im, omega, t)
     h, th, ph = v[0], v[1], v[2]
@@ -158,7 +159,7 @@ def carrier_kinematics(re, im, omega, t, speed, h_cm, out):
 
 @kernel
 def carrier_kinematics_at(re, im, omega, times, speed, h_cm, out):
-    """:func:`carrier_kinematics` at each of ``times`` (s), into the rows of ``out`` (len(times) x 30)."""
+    """:func:`carrier_kinematics` at each of ``times`` (s), into the rows of ``out`` (len(times) x K_WIDTH)."""
     for i in range(times.shape[0]):
         carrier_kinematics(re, im, omega, times[i], speed, h_cm, out[i])
 
@@ -256,7 +257,7 @@ class CarrierMotion:
 
     def state(self, t: float) -> CarrierState:
         """The carrier's motion at time t (s); a pure function of t, analytic derivatives."""
-        v = np.empty(30)
+        v = np.empty(K_WIDTH)
         carrier_kinematics(self._re, self._im, self.omega, float(t), self.speed, self.cm_height_wl, v)
         return CarrierState(float(t), v[K_POS:K_POS + 3], v[K_VEL:K_VEL + 3], v[K_ACC:K_ACC + 3],
                             v[K_EULER:K_EULER + 3], v[K_RATE:K_RATE + 3], v[K_OMEGA:K_OMEGA + 3],
@@ -265,10 +266,10 @@ class CarrierMotion:
     def kinematics(self, times: np.ndarray) -> np.ndarray:
         """The motion at each of ``times`` (s) as :meth:`state` computes it (the same compiled
         function, the same bits), one row a time: position, velocity, acceleration of S in I,
-        Euler angles, their rates, omega_S, its derivative, R_IS row-major (``K_*`` offsets, 30
-        floats). A node that publishes the motion of many steps computes them in one call."""
+        Euler angles, their rates, omega_S, its derivative, R_IS row-major (``K_*`` offsets,
+        K_WIDTH floats). A node that publishes the motion of many steps computes them in one call."""
         times = np.ascontiguousarray(times, dtype=float)
-        out = np.empty((times.shape[0], 30))
+        out = np.empty((times.shape[0], K_WIDTH))
         carrier_kinematics_at(self._re, self._im, self.omega, times, self.speed, self.cm_height_wl, out)
         return out
 
