@@ -21,7 +21,7 @@ from typing import Any
 
 from skijump.errors import SkijumpError
 from skijump.models.states import PHASES
-from skijump.nodes.runtime import LOCAL_PROFILE
+from skijump.nodes.runtime import use_local_profile
 
 CLOCK_STATES = {0: "waiting for participants", 1: "running", 2: "paused", 3: "finished", 4: "FAILED"}
 STATE_FINISHED, STATE_FAILED = 3, 4  # ClockStatus.STATE_* (the message class needs rclpy: not imported here)
@@ -165,7 +165,7 @@ def run_console(name: str, make: Callable[[Any, Any], Console], args: Any) -> in
     # after the console may meet it only at its next announcement, and the node's reader of the
     # console's inputs (reliable, transient local, depth 1) then gets its latest input alone: a
     # key held and released in between is lost (setup/fastdds_local.xml)
-    os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(LOCAL_PROFILE))
+    use_local_profile()
     rclpy.init(domain_id=args.domain_id, signal_handler_options=SignalHandlerOptions.NO)
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)

@@ -68,6 +68,12 @@ class ManagedNode(Protocol):
 # file says why); a profile the caller chose (the network one) is kept
 LOCAL_PROFILE = Path(__file__).resolve().parents[3] / "setup" / "fastdds_local.xml"
 
+
+def use_local_profile() -> None:
+    """Make :data:`LOCAL_PROFILE` this process's Fast DDS profile unless the caller chose one
+    (before rclpy starts): every node and console of a local run announces itself alike."""
+    os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(LOCAL_PROFILE))
+
 # wall time the ROS teardown (node, context) gets once the node has closed, s: then the process
 # exits anyway with its code (the node's work, the bag included, is finished by then; a teardown
 # that hangs would otherwise hold the launcher until its grace runs out: 5 s after an interrupt)
@@ -144,7 +150,7 @@ def run_node(factory: Callable[[argparse.Namespace, Config], ManagedNode], descr
     def on_signal(signum: int, _frame: object) -> None:
         got_signal.append(signum)
 
-    os.environ.setdefault("FASTRTPS_DEFAULT_PROFILES_FILE", str(LOCAL_PROFILE))
+    use_local_profile()
     rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
