@@ -14,12 +14,12 @@ from pathlib import Path
 import numpy as np
 
 from skijump.compiled import is_compiled, specialization
-from skijump.models import aero, airwake, carrier_extrapolation, deck, gear, trim
-from skijump.models.aircraft import dynamics, integration
+from skijump.models import aero, airwake, carrier_extrapolation, deck, gear, pilot, trim
+from skijump.models.aircraft import dynamics, integration, takeoff
 from skijump.models.frames import euler_to_matrix, rot_z
 from skijump.models.states import CarrierState
 from skijump.sim.scenario import load_scenario
-from skijump.sim.steppers import AircraftStepper, CarrierStepper, World
+from skijump.sim.steppers import AircraftStepper, CarrierStepper, PilotStepper, World
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -35,19 +35,22 @@ def test_the_compiled_path_is_in_use():
     assert st.sim.model.kernel.legs.shape == (3, gear.LEG_WIDTH)
     y0 = st.sim.y.copy()
     st.sim.advance(sc.sim.dt_s, CarrierStepper(sc).step(0.0), (0.0, 0.0, 0.0), 1.0, -0.6, 0.0, False)
-    assert integration.advance.signatures and dynamics.rhs.signatures
+    assert takeoff.macro_step.signatures and dynamics.rhs.signatures
     assert st.sim.y.tobytes() != y0.tobytes()  # the compiled step moved the state
 
 
 def test_models_call_the_specializations_of_their_kernels():
     # the integrator, the wind and the trim residual are compiled, and the models hold their
     # compiled code for their own arrays (not the dispatcher, not a Python function) ...
-    for fn in (airwake.wind_components, trim.holdback_residual, carrier_extrapolation.carrier_stages):
+    for fn in (airwake.wind_components, trim.holdback_residual, carrier_extrapolation.carrier_stages,
+               takeoff.macro_step, pilot.pilot_law):
         assert is_compiled(fn), fn
+    law = PilotStepper(load_scenario(ROOT / "scenarios" / "paper_sea_state_4.yaml")).pilot._law
+    assert type(law).__name__ == "builtin_function_or_method"  # the pilot's compiled entry point
     sc = load_scenario(ROOT / "scenarios" / "paper_sea_state_4.yaml")
     st = AircraftStepper(sc)
-    assert not is_compiled(st.sim._advance) and st.sim._advance is not integration.advance
-    assert type(st.sim._advance).__name__ == "builtin_function_or_method"  # numba's compiled entry point
+    assert not is_compiled(st.sim._step) and st.sim._step is not takeoff.macro_step
+    assert type(st.sim._step).__name__ == "builtin_function_or_method"  # numba's compiled entry point
     # ... which computes what the dispatcher computes, bit for bit
     c = CarrierStepper(sc).step(0.0)
     twin = AircraftStepper(sc)

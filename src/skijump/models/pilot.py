@@ -30,15 +30,23 @@ control loop of its own): to a target attitude or AoA, never past the AoA limit 
 
 The pull starts ``pull_delay_s`` after the pilot sees the deck exit (aircraft phase "airborne"):
 0 s for the paper's B-/C- modes, 1 s for B+/C+. Deterministic: state only in the lag filter and the
-remembered exit time. Units SI, angles in the config in degrees.
+remembered exit time. The law is one compiled function (:func:`pilot_law`) over the config's
+parameters and that state, read by :class:`Pilot` from an aircraft state or from the six numbers a
+node reads of its message (:class:`AircraftReads`). Units SI, angles in the config in degrees.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
+import numpy as np
+
+from skijump.compiled import kernel, specialization
 from skijump.models.states import AircraftState, PilotInput
 from skijump.params import Choice, Number, Section
+
+MODES = ("stick", "attitude", "aoa", "rate")
 
 SPEC = Section(
     "pilot model (Table 1 of the paper)",
@@ -48,7 +56,7 @@ SPEC = Section(
                                  doc="stick held on the holdback, the deck run and until the pull: the trim stick"
                                      " (trim.pitch_trim_stick; negative = forward)"),
         "pull_delay_s": Number("s", 0.0, 10.0, default=0.0, doc="pull this long after the ramp exit (B-/C- 0, B+/C+ 1)"),
-        "mode": Choice(("stick", "attitude", "aoa", "rate"), default="attitude",
+        "mode": Choice(MODES, default="attitude",
                        doc="pull to a fixed stick position, a pitch attitude, an angle of attack or a pitch rate"),
         "pull_stick": Number("-", -1.0, 1.0, default=0.7, doc="stick position of the pull in stick mode (+ aft)"),
         "pitch_command_deg": Number("deg", -10.0, 40.0, default=14.0, doc="commanded pitch attitude (attitude mode)"),
@@ -66,56 +74,99 @@ SPEC = Section(
 )
 
 
+# the law's parameters, in its array (Pilot.params): mode (index into MODES), trim stick, pull
+# stick, gains k_theta (1/rad), k_alpha (1/rad), k_q (s/rad), commands theta, alpha (rad), AoA
+# limit (rad), q command (rad/s), pull delay (s), lag tau_p (s), wings-level gains k_phi (1/rad), k_p (s/rad)
+(P_MODE, P_TRIM, P_PULL, P_K_THETA, P_K_ALPHA, P_K_Q, P_THETA, P_ALPHA, P_ALPHA_LIM, P_Q, P_DELAY, P_LAG, P_K_PHI,
+ P_K_P, P_WIDTH) = range(15)
+# the law's state: the stick (lag filter), the time of the last step (nan before the first), the exit time seen (nan before)
+S_STICK, S_T_PREV, S_T_EXIT, S_WIDTH = range(4)
+STICK, ATTITUDE, AOA, RATE = range(4)  # MODES' codes
+assert MODES[STICK] == "stick" and MODES[ATTITUDE] == "attitude" and MODES[AOA] == "aoa" and MODES[RATE] == "rate"
+
+
+@kernel
+def pull_command(p, theta, alpha, q):
+    """Unsaturated stick command of the pull (module docstring) at attitude, AoA (rad), pitch rate (rad/s)."""
+    mode, trim = p[P_MODE], p[P_TRIM]
+    if mode == STICK:
+        return p[P_PULL]
+    if mode == ATTITUDE:
+        u = trim + p[P_K_THETA] * (p[P_THETA] - theta) - p[P_K_Q] * q
+    elif mode == AOA:
+        u = trim + p[P_K_ALPHA] * (min(p[P_ALPHA], p[P_ALPHA_LIM]) - alpha) - p[P_K_Q] * q
+    else:
+        u = trim + p[P_K_Q] * (p[P_Q] - q)
+    return min(u, trim + p[P_K_ALPHA] * (p[P_ALPHA_LIM] - alpha) - p[P_K_Q] * q)
+
+
+@kernel
+def pilot_law(p, s, t, airborne, theta, alpha, q, phi, roll_rate):
+    """(stick_pitch, stick_roll) at time t (s) for the aircraft airborne or not, at attitude theta,
+    AoA alpha, pitch rate q, roll phi and roll rate (rad, rad/s); advances the state ``s`` (S_*)."""
+    if airborne and not math.isfinite(s[S_T_EXIT]):
+        s[S_T_EXIT] = t
+    pull = math.isfinite(s[S_T_EXIT]) and t >= s[S_T_EXIT] + p[P_DELAY] - 1e-9
+    u_cmd = pull_command(p, theta, alpha, q) if pull else p[P_TRIM]
+    u_cmd = max(-1.0, min(1.0, u_cmd))
+    dt = 0.0 if math.isnan(s[S_T_PREV]) else t - s[S_T_PREV]
+    s[S_T_PREV] = t
+    s[S_STICK] += (1.0 - math.exp(-dt / p[P_LAG])) * (u_cmd - s[S_STICK])
+    roll = max(-1.0, min(1.0, -p[P_K_PHI] * phi - p[P_K_P] * roll_rate)) if airborne else 0.0
+    return s[S_STICK], roll
+
+
+class AircraftReads(NamedTuple):
+    """What the pilot reads of the aircraft state: airborne or not, pitch attitude and roll in I
+    (rad), angle of attack (rad), body pitch and roll rates (rad/s)."""
+
+    airborne: bool
+    theta: float
+    alpha: float
+    q: float
+    phi: float
+    p: float
+
+
+def reads_of(ac: AircraftState) -> AircraftReads:
+    return AircraftReads(ac.phase == "airborne", float(ac.euler_I[1]), float(ac.alpha), float(ac.omega_B[1]),
+                         float(ac.euler_I[0]), float(ac.omega_B[0]))
+
+
 class Pilot:
-    """Automatic pilot of Table 1 (module docstring)."""
+    """Automatic pilot of Table 1 (module docstring): the compiled :func:`pilot_law` over the
+    config's parameters (``params``) and its own state."""
 
     def __init__(self, cfg) -> None:
         self.cfg = cfg
-        self.trim = cfg.pre_pull_stick
-        self.stick = self.trim
-        self.t_prev: float | None = None
-        self.t_exit = math.nan
-        self.theta_cmd = math.radians(cfg.pitch_command_deg)
-        self.alpha_cmd = math.radians(cfg.aoa_command_deg)
-        self.alpha_lim = math.radians(cfg.aoa_limit_deg)
-        self.q_cmd = math.radians(cfg.pitch_rate_command_dps)
-        # the config's values used at every step, read once
-        self._delay, self._lag, self._k_phi, self._k_p = cfg.pull_delay_s, cfg.lag_s, cfg.k_phi, cfg.k_p
+        self.params = np.empty(P_WIDTH)
+        self.params[[P_MODE, P_TRIM, P_PULL, P_K_THETA, P_K_ALPHA, P_K_Q, P_DELAY, P_LAG, P_K_PHI, P_K_P]] = (
+            MODES.index(cfg.mode), cfg.pre_pull_stick, cfg.pull_stick, cfg.k_theta, cfg.k_alpha, cfg.k_q,
+            cfg.pull_delay_s, cfg.lag_s, cfg.k_phi, cfg.k_p)
+        self.params[[P_THETA, P_ALPHA, P_ALPHA_LIM, P_Q]] = (math.radians(cfg.pitch_command_deg),
+                                                             math.radians(cfg.aoa_command_deg),
+                                                             math.radians(cfg.aoa_limit_deg),
+                                                             math.radians(cfg.pitch_rate_command_dps))
+        self.state = np.array([cfg.pre_pull_stick, math.nan, math.nan])
         self._throttle = cfg.throttle
+        # the compiled law for these arrays (no type resolution at every step)
+        self._law = specialization(pilot_law, self.params, self.state, 0.0, False, 0.0, 0.0, 0.0, 0.0, 0.0)
 
     @classmethod
     def from_config(cls, cfg) -> Pilot:
         return cls(cfg)
 
+    @property
+    def t_exit(self) -> float:
+        """When the pilot saw the deck exit, s (nan before)."""
+        return float(self.state[S_T_EXIT])
+
     def pull_command(self, theta: float, alpha: float, q: float) -> float:
         """Unsaturated stick command of the pull (module docstring) at attitude, AoA (rad), pitch rate (rad/s)."""
-        c = self.cfg
-        if c.mode == "stick":
-            return c.pull_stick
-        if c.mode == "attitude":
-            u = self.trim + c.k_theta * (self.theta_cmd - theta) - c.k_q * q
-        elif c.mode == "aoa":
-            u = self.trim + c.k_alpha * (min(self.alpha_cmd, self.alpha_lim) - alpha) - c.k_q * q
-        else:
-            u = self.trim + c.k_q * (self.q_cmd - q)
-        return min(u, self.trim + c.k_alpha * (self.alpha_lim - alpha) - c.k_q * q)
+        return float(pull_command(self.params, theta, alpha, q))
 
-    def step(self, t: float, ac: AircraftState) -> PilotInput:
-        airborne = ac.phase == "airborne"
-        if airborne and not math.isfinite(self.t_exit):
-            self.t_exit = t
-        pull = math.isfinite(self.t_exit) and t >= self.t_exit + self._delay - 1e-9
-        if pull:
-            u_cmd = self.pull_command(float(ac.euler_I[1]), float(ac.alpha), float(ac.omega_B[1]))
-        else:
-            u_cmd = self.trim
-        u_cmd = max(-1.0, min(1.0, u_cmd))
-        dt = 0.0 if self.t_prev is None else t - self.t_prev
-        self.t_prev = t
-        self.stick += (1.0 - math.exp(-dt / self._lag)) * (u_cmd - self.stick)
-        if airborne:
-            phi, p = float(ac.euler_I[0]), float(ac.omega_B[0])
-            roll = max(-1.0, min(1.0, -self._k_phi * phi - self._k_p * p))
-        else:
-            roll = 0.0
-        return PilotInput(t, self.stick, roll, self._throttle, "automatic")
+    def step(self, t: float, ac: AircraftState | AircraftReads) -> PilotInput:
+        """The controls at t from the aircraft state (or what the pilot reads of it: a node's view)."""
+        r = ac if type(ac) is AircraftReads else reads_of(ac)  # type: ignore[arg-type]
+        stick, roll = self._law(self.params, self.state, t, *r)
+        return PilotInput(t, stick, roll, self._throttle, "automatic")

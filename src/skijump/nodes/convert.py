@@ -19,6 +19,7 @@ from skijump.models.airwake import COMPONENTS, ROW_COMPONENTS, ROW_TOTAL, ROW_WI
 from skijump.models.carrier_extrapolation import motion_row
 from skijump.models.carrier_motion import K_ACC, K_DOMEGA, K_EULER, K_POS, K_R
 from skijump.models.frames import euler_quaternion, euler_to_matrix
+from skijump.models.pilot import AircraftReads
 from skijump.models.states import (
     LAUNCH_ACTIONS,
     PHASES,
@@ -244,6 +245,17 @@ def aircraft_view(m: Any, t: float) -> AircraftState:
                                 m[e], m[f], m[g], *m[_AIRCRAFT_SCALARS]))
 
 
+_PILOT_READS = tuple(field_index(AircraftStateMsg.__msgtype__, f) for f in (
+    "euler_inertial_y", "alpha", "angular_velocity_y", "euler_inertial_x", "angular_velocity_x"))
+_AIRBORNE = PHASES.index("airborne")
+
+
+def pilot_reads(m: Any, t: float) -> AircraftReads:
+    """What the pilot reads of an AircraftState message (:class:`~skijump.models.pilot.AircraftReads`)."""
+    a, b, c, d, e = _PILOT_READS
+    return AircraftReads(m[_AIRCRAFT_PHASE] == _AIRBORNE, m[a], m[b], m[c], m[d], m[e])
+
+
 def carrier_samples(m: Any, t: float) -> CarrierState:
     """The carrier state of a DeckState message as the LSO and the airwake read it: vectors tuples,
     no ``R_IS`` (None; the airwake's compiled call computes it from the Euler angles)."""
@@ -276,12 +288,12 @@ def wind_total(m: Any, t: float) -> WindSample:
 
 
 # (stage, stream) -> the view that stage's stepper is given of the stream (the others: FROM_MSG):
-# the aircraft state is read by component (pilot, LSO, airwake), as is the carrier state by the LSO
-# and the airwake (not its rotation matrix: the airwake's compiled call computes it); the aircraft reads only
-# the total wind and the pilot's stick and throttle, and hands the carrier state to its compiled
-# core as the core's input row
+# the aircraft state is read by component (LSO, airwake; the pilot reads six numbers of it, its
+# compiled law's arguments), as is the carrier state by the LSO and the airwake (not its rotation
+# matrix: the airwake's compiled call computes it); the aircraft reads only the total wind and the
+# pilot's stick and throttle, and hands the carrier state to its compiled core as the core's input row
 VIEWS: dict[tuple[str, str], Callable[[Any, float], Any]] = {
-    ("airwake", "aircraft"): aircraft_view, ("pilot", "aircraft"): aircraft_view, ("lso", "aircraft"): aircraft_view,
+    ("airwake", "aircraft"): aircraft_view, ("pilot", "aircraft"): pilot_reads, ("lso", "aircraft"): aircraft_view,
     ("airwake", "carrier"): carrier_samples, ("lso", "carrier"): carrier_samples,
     ("aircraft", "wind"): wind_total, ("aircraft", "pilot"): as_message, ("aircraft", "carrier"): deck_row,
 }

@@ -89,6 +89,8 @@ P_WIDTH = 16
 # controls: throttle 0..1, stabilator d_s and aileron d_a (rad), holdback engaged (1) or released (0)
 U_THROTTLE, U_DS, U_DA, U_HOLDBACK = range(4)
 U_WIDTH = 4
+# the stick's travel: stabilator trailing edge up at full aft stick, down at full forward, aileron (rad)
+T_STAB_UP, T_STAB_DOWN, T_AILERON, T_WIDTH = range(4)
 # diagnostics
 (DG_V, DG_ALPHA, DG_BETA, DG_CL, DG_CD, DG_THRUST, DG_H_WING) = range(7)
 DG_F_B, DG_R_SB, DG_R_IB, DG_ACC_S, DG_DOMEGA, DG_LEGS = 7, 10, 19, 28, 31, 34
@@ -112,6 +114,15 @@ WORK_PER_LEG = 2  # rhs's scratch per leg: the contact force along the strut axi
 def work_size(n_legs):
     """Size of the scratch array :func:`rhs` needs."""
     return WORK_PER_LEG * n_legs
+
+
+@kernel
+def control_surfaces(travel, stick_pitch, stick_roll):
+    """Stabilator d_s (TE down +) and aileron d_a (roll right +), rad, from normalized stick
+    (-1..1, saturated) and the travel (T_*)."""
+    sp = max(-1.0, min(1.0, stick_pitch))
+    d_s = -sp * (travel[T_STAB_UP] if sp > 0.0 else travel[T_STAB_DOWN])
+    return d_s, max(-1.0, min(1.0, stick_roll)) * travel[T_AILERON]
 
 
 class AircraftKernel(NamedTuple):

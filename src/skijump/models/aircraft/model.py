@@ -156,6 +156,7 @@ class Aircraft:
         self.stab_up = math.radians(cfg.stab_up_deg)
         self.stab_down = math.radians(cfg.stab_down_deg)
         self.ail = math.radians(cfg.aileron_deg)
+        self.travel = np.array([self.stab_up, self.stab_down, self.ail])  # dyn.T_* order
         self.k_hb = cfg.holdback_stiffness_n_m
         P = np.zeros(dyn.P_WIDTH)
         P[dyn.P_MASS] = self.M
@@ -179,9 +180,7 @@ class Aircraft:
 
     def surfaces(self, stick_pitch: float, stick_roll: float) -> tuple[float, float]:
         """Stabilator d_s (TE down +) and aileron d_a (roll right +), rad, from normalized stick."""
-        sp = max(-1.0, min(1.0, stick_pitch))
-        d_s = -sp * (self.stab_up if sp > 0.0 else self.stab_down)
-        return d_s, max(-1.0, min(1.0, stick_roll)) * self.ail
+        return dyn.control_surfaces(self.travel, float(stick_pitch), float(stick_roll))
 
     def controls(self, throttle: float, stick_pitch: float, stick_roll: float, holdback: bool) -> Controls:
         d_s, d_a = self.surfaces(stick_pitch, stick_roll)

@@ -63,14 +63,12 @@ assert AircraftState._fields[9:16] == ("airspeed", "alpha", "beta", "flight_path
                                        "height_above_sea")  # the V_* scalars' order
 
 
-def aircraft_state(t: float, phase: str, y: np.ndarray, stage: np.ndarray, diag: np.ndarray, n_legs: int,
-                   weight: float, ready: bool) -> AircraftState:
-    """The aircraft's record at t (``weight`` = M g, N, for the load factor); its vectors are
-    tuples of floats (the numbers in one compiled call, then one list)."""
-    out = np.empty(V_WIDTH)
-    values(y, stage, diag, n_legs, weight, out)
-    v = tuple(out.tolist())
-    return AircraftState._make((t, phase, v[0:3], v[3:6], v[6:9], v[9:12], v[12:15], v[15:18], v[18:21], *v[21:], ready))
+def aircraft_state(t: float, phase: str, v: list[float], ready: bool) -> AircraftState:
+    """The aircraft's record at t from its numbers ``v`` (:func:`values`' output as a list); its
+    vectors are tuples of floats."""
+    w = tuple(v)
+    return AircraftState._make((t, phase, w[0:3], w[3:6], w[6:9], w[9:12], w[12:15], w[15:18], w[18:21], *w[21:V_WIDTH],
+                                ready))
 
 
 def gear_state(t: float, diag: np.ndarray, names: tuple[str, ...]) -> GearState:

@@ -20,16 +20,33 @@ import math
 
 import numpy as np
 
-from skijump.compiled import specialization
+from skijump.compiled import kernel, specialization
 from skijump.models.aircraft import dynamics as dyn
 from skijump.models.aircraft import integration as integ
 from skijump.models.aircraft.dynamics import U_DA, U_DS, U_HOLDBACK, U_THROTTLE
 from skijump.models.aircraft.model import Aircraft, Controls, stage_at
-from skijump.models.aircraft.records import aircraft_state, gear_state
+from skijump.models.aircraft.records import V_WIDTH, aircraft_state, gear_state, values
 from skijump.models.carrier_extrapolation import STAGE_WIDTH, carrier_row
 from skijump.models.states import PHASES, AircraftState, CarrierState, Event, GearState
 
 READY_THROTTLE = 0.99  # throttle at or above which the aircraft on the holdback reports ready (full AB)
+
+
+@kernel
+def macro_step(K, y, t, dt, n, carrier, wind_x, wind_y, wind_z, throttle, stick_pitch, stick_roll, holdback, travel,
+               wind, u, anchors, phase, diag, crossings, stage, weight, out):
+    """One macro step t -> t + dt in n RK4 steps (:func:`~.integration.advance`) from the carrier's
+    input row, the wind in I (m/s), the normalized controls (stick through the ``travel``:
+    :func:`~.dynamics.control_surfaces`) and the holdback engaged or not, then the record's numbers
+    at t + dt into ``out`` (:func:`~.records.values`). ``wind`` and ``u`` are the held inputs'
+    arrays (written here). Returns (new phase code, lowest wheel above the sea at t + dt)."""
+    wind[0], wind[1], wind[2] = wind_x, wind_y, wind_z
+    u[U_THROTTLE] = throttle
+    u[U_DS], u[U_DA] = dyn.control_surfaces(travel, stick_pitch, stick_roll)
+    u[U_HOLDBACK] = 1.0 if holdback else 0.0
+    phase, low = integ.advance(K, y, t, dt, n, carrier, wind, u, anchors, phase, diag, crossings, stage)
+    values(y, stage, diag, K.legs.shape[0], weight, out)
+    return phase, low
 
 
 class TakeoffDynamics:
@@ -51,12 +68,13 @@ class TakeoffDynamics:
         self._stage = np.empty(STAGE_WIDTH)
         self._u = np.empty(dyn.U_WIDTH)
         self._wind = np.empty(3)
+        self._out = np.empty(V_WIDTH)
         self._inner, self._inner_airborne = model.cfg.inner_step_s, model.cfg.inner_step_airborne_s
-        # the integrator's compiled code for these arrays (no type resolution at every step)
-        self._advance = specialization(integ.advance, model.kernel, self.y, self.t, 0.01, 1, np.empty(STAGE_WIDTH),
-                                       self._wind, self._u, self.anchors, self.phase_code, self.diag,
-                                       self._crossings, self._stage)
         self._weight = model.M * model.g
+        # the macro step's compiled code for these arrays (no type resolution at every step)
+        self._step = specialization(macro_step, model.kernel, self.y, self.t, 0.01, 1, np.empty(STAGE_WIDTH), 0.0, 0.0,
+                                    0.0, 1.0, 0.0, 0.0, True, model.travel, self._wind, self._u, self.anchors,
+                                    self.phase_code, self.diag, self._crossings, self._stage, self._weight, self._out)
         self._throttle = 1.0
         self._h_max = -math.inf
         self._h_min = (math.inf, math.nan)
@@ -73,11 +91,10 @@ class TakeoffDynamics:
     def phase(self, name: str) -> None:
         self.phase_code = PHASES.index(name)
 
-    def records(self, stage: np.ndarray) -> tuple[AircraftState, GearState]:
-        """The state records at the current time from the last diagnostics (at carrier ``stage``)."""
-        n = self.model.n_legs
+    def records(self) -> tuple[AircraftState, GearState]:
+        """The state records at the current time from the record's numbers and the diagnostics."""
         ready = self.phase_code == integ.HOLDBACK and self._throttle >= READY_THROTTLE
-        return (aircraft_state(self.t, self.phase, self.y, stage, self.diag, n, self._weight, ready),
+        return (aircraft_state(self.t, PHASES[self.phase_code], self._out.tolist(), ready),
                 gear_state(self.t, self.diag, self.model.gear.names))
 
     def evaluate(self, carrier: CarrierState, wind_I, controls: Controls) -> tuple[AircraftState, GearState]:
@@ -85,7 +102,8 @@ class TakeoffDynamics:
         stage = stage_at(carrier)
         self._throttle = controls.throttle
         self.model.rhs_into(self.y, stage, wind_I, controls, self.anchors, self.diag)
-        return self.records(stage)
+        values(self.y, stage, self.diag, self.model.n_legs, self._weight, self._out)
+        return self.records()
 
     def advance(self, dt: float, carrier: CarrierState | np.ndarray, wind_I, throttle: float, stick_pitch: float,
                 stick_roll: float, launch: bool) -> tuple[AircraftState, GearState, list[Event]]:
@@ -100,15 +118,12 @@ class TakeoffDynamics:
             self.phase_code = integ.DECK_RUN
             events.append(Event(self.t, "release"))
         self._throttle = throttle
-        u = self._u
-        u[U_THROTTLE] = throttle
-        u[U_DS], u[U_DA] = model.surfaces(stick_pitch, stick_roll)
-        u[U_HOLDBACK] = 1.0 if self.phase_code == integ.HOLDBACK else 0.0
-        c = carrier_row(carrier)
-        self._wind[:] = wind_I
+        wx, wy, wz = wind_I
         phase = self.phase_code
-        self.phase_code, low = self._advance(model.kernel, self.y, self.t, float(dt), n, c, self._wind, u, self.anchors,
-                                             phase, self.diag, self._crossings, self._stage)
+        self.phase_code, low = self._step(model.kernel, self.y, self.t, float(dt), n, carrier_row(carrier), float(wx),
+                                          float(wy), float(wz), float(throttle), float(stick_pitch), float(stick_roll),
+                                          phase == integ.HOLDBACK, model.travel, self._wind, self._u, self.anchors,
+                                          phase, self.diag, self._crossings, self._stage, self._weight, self._out)
         if self.phase_code != phase:
             for k, kind, detail in ((integ.CROSS_ENTRY, "ramp_entry", "main axles at the ramp entry"),
                                     (integ.CROSS_EXIT, "ramp_exit", "main axles past the lip (deck exit)")):
@@ -116,7 +131,7 @@ class TakeoffDynamics:
                 if math.isfinite(te):
                     events.append(Event(float(te), kind, float(speed), detail))
         self.t += dt
-        state, gear = self.records(self._stage)
+        state, gear = self.records()
         self._track(state, events)
         if low <= 0.0 and not self.ended:
             self.ended = True
