@@ -36,7 +36,7 @@ from skijump_interfaces.srv import Register
 from skijump.errors import LockstepError
 from skijump.nodes import topics
 from skijump.nodes.auth import SignedPublisher, Signer, key_from_env, prepare, proof, scenario_hash, verify
-from skijump.nodes.convert import enum_problem, stage_input, step_data, stream_messages
+from skijump.nodes.convert import TO_MSG, enum_problem, stage_input, step_data, stream_messages
 from skijump.nodes.priority import realtime_participant, scheduling, use_normal, use_realtime
 from skijump.nodes.runtime import Completion, cpu_line, freeze_heap, node_spec, peak_rss_mb, process_cpu_s
 from skijump.params import Config
@@ -110,6 +110,7 @@ class LockstepNode(Completion, Node):
         self._output_types: list[str] = []  # message type of every output stream
         self._bundle_pub: Any = None  # created with the first output stream
         self._data_pubs: list[Any] = []  # the (rclpy) publisher of every output stream's topic
+        self._single: tuple[Callable[[Any, int, Any], Any], RecordedPublisher] | None = None  # use_stage
         self._bundled: dict[str, dict[str, tuple[str, Callable[[Any, bytes], object]]]] = {}  # bundle topic -> topic -> (type, handler)
         self._ack = self.create_publisher(StepAck, topics.ACK, topics.PROTOCOL_QOS)
         self.create_subscription(Tick, topics.TICK, self._on_tick, topics.PROTOCOL_QOS)
@@ -154,6 +155,8 @@ class LockstepNode(Completion, Node):
                            convert=stage_input(kind, name))
         self._outputs = {s.name: self.create_output(s.topic, s.msgtype) for s in self.stage.outputs}
         self._publish_order = [(s, self._outputs[s.name]) for s in sorted(self.stage.outputs, key=lambda s: not s.many)]
+        (first, pub), *others = self._publish_order
+        self._single = None if others or first.many else (TO_MSG[first.name], pub)
         return self.stage
 
     def create_output(self, topic: str, msgtype: str) -> RecordedPublisher:
@@ -178,7 +181,14 @@ class LockstepNode(Completion, Node):
         """Publish the stage's outputs (the stepper's result: one value, or a tuple) as the
         messages of step ``step``; ``data`` holds the step's other records (the inputs). The
         many-streams go out first, so that a reader holds them when the message announcing their
-        number arrives."""
+        number arrives. A stage of one stream of one message a step (the airwake, the pilot, the
+        carrier) has its message made from the value at once (:data:`~skijump.nodes.convert.TO_MSG`
+        given the inputs as the step's other records)."""
+        if self._single is not None:  # one stream of one message a step: its message at once
+            if values is not None:
+                to_msg, pub = self._single
+                pub.publish(to_msg(values, step, data))
+            return
         data = step_data(self.stage.outputs, values, data)
         for s, pub in self._publish_order:
             for m in stream_messages(s, data[s.name], step, data):

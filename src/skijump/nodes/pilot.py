@@ -46,8 +46,9 @@ class PilotNode(LockstepNode):
         t = self.step_time(step)
         if self.human:
             self.publisher("pilot").publish(pilot_to_msg(self.held.at(t), step, self.held.received_ns))
-        else:  # the one output, its message made directly (as publish_outputs would: TO_MSG's pilot_to_msg)
-            self.publisher("pilot").publish(pilot_to_msg(self.stepper.step(t, *self.stage_inputs(step).values()), step))
+        else:
+            data = self.stage_inputs(step)
+            self.publish_outputs(step, self.stepper.step(t, *data.values()), data)
 
 
 def main() -> None:
