@@ -31,8 +31,9 @@ STAGE_WIDTH = 24
 
 
 def carrier_row(c: CarrierState | np.ndarray) -> np.ndarray:
-    """The input row of a carrier state (a_I, not a_S, at ``C_ACC``); a row is returned as it is
-    (a node builds it from the DeckState message directly: :func:`motion_row`)."""
+    """The input row of a carrier state (a_I, not a_S, at ``C_ACC``); an array is returned as it
+    is: a row, or the state's vectors (``MOTION_WIDTH`` floats, a node's view of the DeckState
+    message), which the aircraft's macro step turns into its row (:func:`motion_row`)."""
     if isinstance(c, np.ndarray):
         return c
     row = np.empty(STAGE_WIDTH)
@@ -44,6 +45,8 @@ def carrier_row(c: CarrierState | np.ndarray) -> np.ndarray:
 # the order of a carrier state's vectors in ``motion``, the argument of motion_row: position,
 # velocity and acceleration in I, Euler angles (roll, pitch, yaw), their rates, omega_S, domega_S
 M_POS, M_VEL, M_ACC, M_EULER, M_RATE, M_OMEGA, M_DOMEGA = 0, 3, 6, 9, 12, 15, 18
+MOTION_WIDTH = 21
+assert MOTION_WIDTH != STAGE_WIDTH  # the macro step tells the two apart by their length
 
 
 @kernel

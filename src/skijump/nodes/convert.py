@@ -16,7 +16,6 @@ import numpy as np
 
 from skijump.errors import LockstepError
 from skijump.models.airwake import COMPONENTS, ROW_COMPONENTS, ROW_TOTAL, ROW_WIDTH
-from skijump.models.carrier_extrapolation import motion_row
 from skijump.models.carrier_motion import K_ACC, K_DOMEGA, K_EULER, K_POS, K_R
 from skijump.models.frames import euler_quaternion, euler_to_matrix
 from skijump.models.pilot import AircraftReads
@@ -270,10 +269,11 @@ assert [f[:-2] for f in DeckState._fields[_DECK_LINEAR] + DeckState._fields[_DEC
 assert (K_POS, K_ACC + 3, K_EULER, K_DOMEGA + 3) == (0, K_EULER, 9, K_R)  # the kinematics' rows: the same order, R_IS after
 
 
-def deck_row(m: Any, t: float) -> np.ndarray:
-    """The carrier state of a DeckState message as the aircraft's compiled core takes it: its input
-    row (:func:`~skijump.models.carrier_extrapolation.motion_row`, ``R_IS`` from the Euler angles)."""
-    return motion_row(np.array(m[_DECK_LINEAR] + m[_DECK_ANGULAR]))
+def deck_motion(m: Any, t: float) -> np.ndarray:
+    """The carrier state of a DeckState message as the aircraft's compiled macro step takes it: its
+    vectors in one array (``M_*`` offsets), whose input row the macro step makes
+    (:func:`~skijump.models.carrier_extrapolation.motion_row`, ``R_IS`` from the Euler angles)."""
+    return np.array(m[_DECK_LINEAR] + m[_DECK_ANGULAR])
 
 
 def as_message(m: Any, t: float) -> Any:
@@ -291,11 +291,11 @@ def wind_total(m: Any, t: float) -> WindSample:
 # the aircraft state is read by component (LSO, airwake; the pilot reads six numbers of it, its
 # compiled law's arguments), as is the carrier state by the LSO and the airwake (not its rotation
 # matrix: the airwake's compiled call computes it); the aircraft reads only the total wind and the
-# pilot's stick and throttle, and hands the carrier state to its compiled core as the core's input row
+# pilot's stick and throttle, and hands the carrier state's vectors to its compiled macro step
 VIEWS: dict[tuple[str, str], Callable[[Any, float], Any]] = {
     ("airwake", "aircraft"): aircraft_view, ("pilot", "aircraft"): pilot_reads, ("lso", "aircraft"): aircraft_view,
     ("airwake", "carrier"): carrier_samples, ("lso", "carrier"): carrier_samples,
-    ("aircraft", "wind"): wind_total, ("aircraft", "pilot"): as_message, ("aircraft", "carrier"): deck_row,
+    ("aircraft", "wind"): wind_total, ("aircraft", "pilot"): as_message, ("aircraft", "carrier"): deck_motion,
 }
 
 

@@ -131,8 +131,8 @@ class LsoStepper:
 class AircraftStepper:
     """Aircraft and gear: ``step(t, carrier, wind, pilot, command) -> (AircraftState, GearState, events)``
     of step k+1 (the integration t -> t + dt, dt = the scenario's ``sim.dt_s``); :meth:`initial` is step 0's.
-    The carrier state may come as the compiled core's input row (a node's view of the DeckState:
-    :func:`skijump.nodes.convert.deck_row`).
+    The carrier state may come as its vectors in one array (a node's view of the DeckState:
+    :func:`skijump.nodes.convert.deck_motion`).
 
     It decides the end of the run: the step it reaches is the last (:attr:`final`) at the scenario's
     end time, or when it ends the run early (:attr:`ended`: a wheel reached the sea, or the first

@@ -26,7 +26,7 @@ from skijump.models.aircraft import integration as integ
 from skijump.models.aircraft.dynamics import U_DA, U_DS, U_HOLDBACK, U_THROTTLE
 from skijump.models.aircraft.model import Aircraft, Controls, stage_at
 from skijump.models.aircraft.records import V_WIDTH, aircraft_state, gear_state, values
-from skijump.models.carrier_extrapolation import STAGE_WIDTH, carrier_row
+from skijump.models.carrier_extrapolation import MOTION_WIDTH, STAGE_WIDTH, carrier_row, motion_row
 from skijump.models.states import PHASES, AircraftState, CarrierState, Event, GearState
 
 READY_THROTTLE = 0.99  # throttle at or above which the aircraft on the holdback reports ready (full AB)
@@ -36,7 +36,8 @@ READY_THROTTLE = 0.99  # throttle at or above which the aircraft on the holdback
 def macro_step(K, y, t, dt, n, carrier, wind_x, wind_y, wind_z, throttle, stick_pitch, stick_roll, holdback, travel,
                wind, u, anchors, phase, diag, crossings, stage, weight, out):
     """One macro step t -> t + dt in n RK4 steps (:func:`~.integration.advance`) from the carrier's
-    input row, the wind in I (m/s), the normalized controls (stick through the ``travel``:
+    input row (or its vectors, ``MOTION_WIDTH`` floats: the row then made by
+    :func:`~skijump.models.carrier_extrapolation.motion_row`), the wind in I (m/s), the normalized controls (stick through the ``travel``:
     :func:`~.dynamics.control_surfaces`) and the holdback engaged or not, then the record's numbers
     at t + dt into ``out`` (:func:`~.records.values`). ``wind`` and ``u`` are the held inputs'
     arrays (written here). Returns (new phase code, lowest wheel above the sea at t + dt)."""
@@ -44,7 +45,8 @@ def macro_step(K, y, t, dt, n, carrier, wind_x, wind_y, wind_z, throttle, stick_
     u[U_THROTTLE] = throttle
     u[U_DS], u[U_DA] = dyn.control_surfaces(travel, stick_pitch, stick_roll)
     u[U_HOLDBACK] = 1.0 if holdback else 0.0
-    phase, low = integ.advance(K, y, t, dt, n, carrier, wind, u, anchors, phase, diag, crossings, stage)
+    row = motion_row(carrier) if carrier.shape[0] == MOTION_WIDTH else carrier
+    phase, low = integ.advance(K, y, t, dt, n, row, wind, u, anchors, phase, diag, crossings, stage)
     values(y, stage, diag, K.legs.shape[0], weight, out)
     return phase, low
 
