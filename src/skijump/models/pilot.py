@@ -32,13 +32,12 @@ The pull starts ``pull_delay_s`` after the pilot sees the deck exit (aircraft ph
 0 s for the paper's B-/C- modes, 1 s for B+/C+. Deterministic: state only in the lag filter and the
 remembered exit time. The law is one compiled function (:func:`pilot_law`) over the config's
 parameters and that state, read by :class:`Pilot` from an aircraft state or from the six numbers a
-node reads of its message (:class:`AircraftReads`). Units SI, angles in the config in degrees.
+node reads of its message (:data:`READS`). Units SI, angles in the config in degrees.
 """
 
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
 
 import numpy as np
 
@@ -116,21 +115,17 @@ def pilot_law(p, s, t, airborne, theta, alpha, q, phi, roll_rate):
     return s[S_STICK], roll
 
 
-class AircraftReads(NamedTuple):
-    """What the pilot reads of the aircraft state: airborne or not, pitch attitude and roll in I
-    (rad), angle of attack (rad), body pitch and roll rates (rad/s)."""
-
-    airborne: bool
-    theta: float
-    alpha: float
-    q: float
-    phi: float
-    p: float
+# What the pilot reads of the aircraft state, in pilot_law's order: airborne or not, pitch attitude
+# in I (rad), angle of attack (rad), body pitch rate (rad/s), roll in I (rad), body roll rate (rad/s).
+# A plain tuple (a node builds one a step from the aircraft message: a named tuple costs a Python call).
+AircraftReads = tuple[bool, float, float, float, float, float]
+READS = ("airborne", "theta", "alpha", "q", "phi", "p")
 
 
 def reads_of(ac: AircraftState) -> AircraftReads:
-    return AircraftReads(ac.phase == "airborne", float(ac.euler_I[1]), float(ac.alpha), float(ac.omega_B[1]),
-                         float(ac.euler_I[0]), float(ac.omega_B[0]))
+    """What the pilot reads of an aircraft state record (:data:`READS`)."""
+    return (ac.phase == "airborne", float(ac.euler_I[1]), float(ac.alpha), float(ac.omega_B[1]), float(ac.euler_I[0]),
+            float(ac.omega_B[0]))
 
 
 class Pilot:
@@ -167,6 +162,7 @@ class Pilot:
 
     def step(self, t: float, ac: AircraftState | AircraftReads) -> PilotInput:
         """The controls at t from the aircraft state (or what the pilot reads of it: a node's view)."""
-        r = ac if type(ac) is AircraftReads else reads_of(ac)  # type: ignore[arg-type]
+        # a record is a named tuple (a subclass of tuple): its reads are made of it
+        r = ac if type(ac) is tuple else reads_of(ac)  # type: ignore[arg-type]
         stick, roll = self._law(self.params, self.state, t, *r)
         return PilotInput(t, stick, roll, self._throttle, "automatic")

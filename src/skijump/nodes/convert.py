@@ -250,9 +250,9 @@ _AIRBORNE = PHASES.index("airborne")
 
 
 def pilot_reads(m: Any, t: float) -> AircraftReads:
-    """What the pilot reads of an AircraftState message (:class:`~skijump.models.pilot.AircraftReads`)."""
+    """What the pilot reads of an AircraftState message (:data:`~skijump.models.pilot.READS`)."""
     a, b, c, d, e = _PILOT_READS
-    return AircraftReads(m[_AIRCRAFT_PHASE] == _AIRBORNE, m[a], m[b], m[c], m[d], m[e])
+    return m[_AIRCRAFT_PHASE] == _AIRBORNE, m[a], m[b], m[c], m[d], m[e]
 
 
 def carrier_samples(m: Any, t: float) -> CarrierState:
