@@ -10,14 +10,15 @@ from collections.abc import Iterator
 
 import pytest
 
+from skijump.tools.launcher import SAFE_DOMAIN_MAX
 from skijump.tools.shm import clean_leftovers
 
 _counter = itertools.count()
-# the domain ids tests use: 1..101, those whose ports lie below Linux's ephemeral range (32768 and
-# up; ROS 2's "About Domain ID"): above 101 a socket any process binds to port 0 can take one of
+# the domain ids tests use: 1..SAFE_DOMAIN_MAX (101), those whose ports lie below Linux's ephemeral
+# range (32768 and up; ROS 2's "About Domain ID"): above it a socket any process binds to port 0 can take one of
 # the domain's well-known ports, and discovery then fails at random (seen: consoles and a second
 # launcher that never met the run's nodes). 0 is left to the user's own runs.
-DOMAINS = range(1, 102)
+DOMAINS = range(1, SAFE_DOMAIN_MAX + 1)
 
 
 @pytest.fixture

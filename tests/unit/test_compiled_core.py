@@ -45,9 +45,9 @@ def test_models_call_the_specializations_of_their_kernels():
     for fn in (airwake.wind_components, trim.holdback_residual, carrier_extrapolation.carrier_stages,
                takeoff.macro_step, pilot.pilot_law):
         assert is_compiled(fn), fn
-    law = PilotStepper(load_scenario(ROOT / "scenarios" / "paper_sea_state_4.yaml")).pilot._law
-    assert type(law).__name__ == "builtin_function_or_method"  # the pilot's compiled entry point
     sc = load_scenario(ROOT / "scenarios" / "paper_sea_state_4.yaml")
+    law = PilotStepper(sc).pilot._law
+    assert type(law).__name__ == "builtin_function_or_method"  # the pilot's compiled entry point
     st = AircraftStepper(sc)
     assert not is_compiled(st.sim._step) and st.sim._step is not takeoff.macro_step
     assert type(st.sim._step).__name__ == "builtin_function_or_method"  # numba's compiled entry point

@@ -181,8 +181,8 @@ class LockstepNode(Completion, Node):
         """Publish the stage's outputs (the stepper's result: one value, or a tuple) as the
         messages of step ``step``; ``data`` holds the step's other records (the inputs). The
         many-streams go out first, so that a reader holds them when the message announcing their
-        number arrives. A stage of one stream of one message a step (the airwake, the pilot, the
-        carrier) has its message made from the value at once (:data:`~skijump.nodes.convert.TO_MSG`
+        number arrives. A stage of one stream of one message a step (the airwake, the pilot) has
+        its message made from the value at once (:data:`~skijump.nodes.convert.TO_MSG`
         given the inputs as the step's other records)."""
         if self._single is not None:  # one stream of one message a step: its message at once
             if values is not None:

@@ -48,6 +48,7 @@ GRACE_S = 5.0  # wall time a node gets to finish after SIGINT before SIGTERM
 END_GRACE_S = 15.0
 ROOT = Path(__file__).resolve().parents[3]
 NETWORK_PROFILE = ROOT / "setup" / "fastdds_network.xml"
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
 # the highest domain id whose ports lie below Linux's ephemeral range (32768 and up: ROS 2's "About
 # Domain ID"); above it another program's socket can take one of the domain's ports, and discovery
 # then fails at random
@@ -61,7 +62,8 @@ def domain_warning(domain_id: int) -> str | None:
     return (f"ROS_DOMAIN_ID {domain_id} is above {SAFE_DOMAIN_MAX}: its ports are in Linux's ephemeral range, where "
             "another socket can take one and a node or console then fails to meet the others at random; "
             f"choose one in [0, {SAFE_DOMAIN_MAX}]")
-PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
 
 
 class LaunchError(SkijumpError):

@@ -153,10 +153,9 @@ class Aircraft:
         self.engine = Engine(cfg.engine)
         self.g = cfg.gravity_m_s2
         self.span = cfg.span_m
-        self.stab_up = math.radians(cfg.stab_up_deg)
-        self.stab_down = math.radians(cfg.stab_down_deg)
-        self.ail = math.radians(cfg.aileron_deg)
-        self.travel = np.array([self.stab_up, self.stab_down, self.ail])  # dyn.T_* order
+        # the stick's travel, rad, in dyn.T_* order: stabilator up (full aft), down (full forward), aileron
+        self.travel = np.array([math.radians(cfg.stab_up_deg), math.radians(cfg.stab_down_deg),
+                                math.radians(cfg.aileron_deg)])
         self.k_hb = cfg.holdback_stiffness_n_m
         P = np.zeros(dyn.P_WIDTH)
         P[dyn.P_MASS] = self.M

@@ -37,9 +37,9 @@ def macro_step(K, y, t, dt, n, carrier, wind_x, wind_y, wind_z, throttle, stick_
                wind, u, anchors, phase, diag, crossings, stage, weight, out):
     """One macro step t -> t + dt in n RK4 steps (:func:`~.integration.advance`) from the carrier's
     input row (or its vectors, ``MOTION_WIDTH`` floats: the row then made by
-    :func:`~skijump.models.carrier_extrapolation.motion_row`), the wind in I (m/s), the normalized controls (stick through the ``travel``:
-    :func:`~.dynamics.control_surfaces`) and the holdback engaged or not, then the record's numbers
-    at t + dt into ``out`` (:func:`~.records.values`). ``wind`` and ``u`` are the held inputs'
+    :func:`~skijump.models.carrier_extrapolation.motion_row`), the wind in I (m/s), the normalized
+    controls (stick through the ``travel``: :func:`~.dynamics.control_surfaces`) and the holdback
+    engaged or not, then the record's numbers at t + dt into ``out`` (:func:`~.records.values`). ``wind`` and ``u`` are the held inputs'
     arrays (written here). Returns (new phase code, lowest wheel above the sea at t + dt)."""
     wind[0], wind[1], wind[2] = wind_x, wind_y, wind_z
     u[U_THROTTLE] = throttle
