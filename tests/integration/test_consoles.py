@@ -31,6 +31,7 @@ ROOT = Path(__file__).resolve().parents[2]
 HUMAN = 1  # PilotInput.SOURCE_HUMAN == LaunchCommand.SOURCE_HUMAN
 LAUNCH, HOLD = 1, 2  # LaunchCommand.ACTION_*
 T_SIM = re.compile(r"t_sim =\s+([0-9.]+) s")
+IN_USE_PITCH = re.compile(r"IN USE\s+stick pitch\s+([-+][0-9.]+)")
 # A loaded CI machine may run the paced clock below 1x; every wait below is on what the screen or
 # the run shows, with wall timeouts far above the runs' length (6 s of sim, < 30 s of wall here).
 WAIT_S = 90.0
@@ -73,6 +74,12 @@ class Terminal:
 
     def close(self) -> None:
         subprocess.run(["tmux", "-L", self.sock, "kill-server"], capture_output=True)
+
+
+def in_use_pitch(screen: str) -> float | None:
+    """The stick pitch the console shows the pilot node using (None before it has seen one)."""
+    m = IN_USE_PITCH.search(screen)
+    return float(m.group(1)) if m else None
 
 
 def sim_t(screen: str) -> float:
@@ -364,23 +371,28 @@ def test_console_quits_cleanly_on_ctrl_c_with_no_run(which: str, tmp_path: Path,
 def test_holding_a_key_deflects_the_stick_and_releasing_it_returns_to_the_trim(
     tmp_path: Path, domain_id: int, terminal: Terminal
 ) -> None:
-    path = scenario_file(tmp_path, "human_pilot", 5.0, ROUND_TRIM)
+    path = scenario_file(tmp_path, "human_pilot", 6.0, ROUND_TRIM)
     # the test's presses come from a tmux command each, which a busy machine can delay by more than
     # the default 0.12 s between repeats (the stick then springs back mid-hold): allow 0.5 s
     terminal.start(console("pilot", domain_id, "--stick-rate", "1.5", "--key-repeat-gap", "0.5"), console_env(domain_id, tmp_path))
     proc, log = start_run(path, tmp_path / "run", domain_id)
-    terminal.wait("the run with the pre-pull stick in use", lambda s: "IN USE    stick pitch -0.60" in s and sim_t(s) >= 1.0, proc)
-    t_end = time.monotonic() + 0.8
-    while time.monotonic() < t_end:  # "Down" held: the press, then a terminal's auto-repeat at ~30 Hz
-        terminal.keys("Down")
-        time.sleep(1 / 30)
-    terminal.wait("the stick back at the trim", lambda s: "CONSOLE   stick pitch -0.60" in s, proc)
+    terminal.wait("the run with the pre-pull stick in use", lambda s: in_use_pitch(s) == -0.6 and sim_t(s) >= 1.0, proc)
+    # "Down" held (the press, then a terminal's auto-repeat at ~30 Hz) until the node uses at least
+    # 0.6 of travel aft of the trim (0.4 s at 1.5 per s): held for what the run shows, not for a
+    # fixed time, which a loaded machine could spend before the first repeat reaches the console
+    deadline = time.monotonic() + WAIT_S
+    while (pitch := in_use_pitch(terminal.screen())) is None or pitch < 0.0:
+        if time.monotonic() > deadline or proc.poll() is not None:
+            pytest.fail(f"the held key never moved the stick in use to 0.0 or more; screen:\n{terminal.screen()}")
+        for _ in range(3):
+            terminal.keys("Down")
+            time.sleep(1 / 30)
+    terminal.wait("the stick in use back at the trim", lambda s: in_use_pitch(s) == -0.6, proc)
     finish_run(proc, log)
 
     bag = open_bag(tmp_path / "run" / "bag")
     stick = [bag.decode(m).stick_pitch for m in bag.messages(["/pilot/input"])]
-    # held >= 0.8 s at 1.5 per s: >= 1.2 of travel from -0.6, clamped at +1.0 (full aft); a loaded machine
-    # may let a repeat come late and the stick start back early, so ask for half of it
-    assert max(stick) >= -0.6 + 0.6 and max(stick) <= 1.0
+    # held until the node used >= 0.0 (0.6 of travel from the trim), clamped at +1.0 (full aft)
+    assert 0.0 <= max(stick) <= 1.0
     assert stick[0] == -0.6 and stick[-1] == -0.6  # from the trim (the pre-pull), back to exactly it
     assert min(stick) == -0.6  # never past the trim on the way back

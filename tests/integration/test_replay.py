@@ -23,7 +23,7 @@ from skijump.tools.inprocess import run_in_process
 ROOT = Path(__file__).resolve().parents[2]
 
 SINK = r"""
-import importlib, json, sys, time
+import importlib, json, os, sys, time
 import rclpy
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
@@ -48,8 +48,9 @@ while time.monotonic() < linger:
 with open(out, "w") as f:
     for topic, data, t in got:
         f.write(json.dumps({"topic": topic, "data": data.hex(), "t": t}) + "\n")
-node.destroy_node()
-rclpy.shutdown()
+# what was received is on disk: exit without the middleware's teardown, which a loaded machine has
+# seen hang past the test's wait (the nodes' own exits are backstopped the same way: exit_timer)
+os._exit(0)
 """
 
 
