@@ -140,6 +140,9 @@ class Lso:
         self.deck = deck
         self.ts = cfg.sample_period_s
         self.n_win = round(cfg.window_s / self.ts)
+        # the gates in the units the step compares (read at every step: plain numbers, not the section's fields)
+        self._gates = (cfg.min_hold_s, math.radians(cfg.max_pitch_deg), math.radians(cfg.max_roll_deg),
+                       cfg.max_heave_rate_m_s, cfg.min_wod_m_s)
         tol = cfg.exit_time_tolerance_s  # the exit window's sample offsets from the predicted exit
         self._window_offsets = np.arange(-tol, tol + 1e-9, self.ts) / self.ts
         self.pitch: list[float] = []
@@ -293,31 +296,32 @@ class Lso:
 
     def _decide(self, t, ac, pitch, roll, heave_rate, wod) -> tuple[bool, str]:
         c = self.cfg
+        min_hold, max_pitch, max_roll, max_heave_rate, min_wod = self._gates
         if ac.phase != "holdback":
             return False, "aircraft not on the holdback"
         if not ac.ready:
             return False, "aircraft not ready"
-        if t < c.min_hold_s - 1e-9:
+        if t < min_hold - 1e-9:
             return False, "settling on the holdback"
-        if abs(pitch) > math.radians(c.max_pitch_deg):
+        if abs(pitch) > max_pitch:
             return False, "deck pitch gate"
-        if abs(roll) > math.radians(c.max_roll_deg):
+        if abs(roll) > max_roll:
             return False, "deck roll gate"
-        if abs(heave_rate) > c.max_heave_rate_m_s:
+        if abs(heave_rate) > max_heave_rate:
             return False, "heave rate gate"
-        if wod < c.min_wod_m_s:
+        if wod < min_wod:
             return False, "wind over deck below minimum"
         if c.policy == "immediate":
             return True, "ready, gates passed"
         _, pp, pr, ph = self.pred
         mean, a_sig = self.stats
         m = c.pitch_margin * a_sig
-        win, std = self.exit_window()
-        err = c.prediction_confidence * std
-        if c.policy == "bow_up":
-            ok = bool(np.all(win - err >= mean + m))
-            return ok, "predicted bow up at exit" if ok else "waiting for bow up at exit"
-        if c.policy == "bow_down":
+        if c.policy in ("bow_up", "bow_down"):  # the whole exit window, with its prediction error
+            win, std = self.exit_window()
+            err = c.prediction_confidence * std
+            if c.policy == "bow_up":
+                ok = bool(np.all(win - err >= mean + m))
+                return ok, "predicted bow up at exit" if ok else "waiting for bow up at exit"
             ok = bool(np.all(win + err <= mean - m))
             return ok, "predicted bow down at exit" if ok else "waiting for bow down at exit"
         lip_up = ph + pr * self.deck.lip_x

@@ -41,7 +41,7 @@ class CarrierNode(LockstepNode):
         i = step - self._first
         if not 0 <= i < len(self._rows):  # the next block: from this step, up to the final one
             steps = np.arange(step, min(step + BLOCK_STEPS, self._final_step + 1))
-            self._first, self._rows, i = step, self.stepper.rows(steps * self.scenario.sim.dt_s).tolist(), 0
+            self._first, self._rows, i = step, self.stepper.rows(steps * self.dt_s).tolist(), 0
         self._deck.publish(kinematics_to_msg(self.step_time(step), self._rows[i], step))
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:

@@ -172,7 +172,8 @@ def aircraft_from_msg(m: Any, t: float) -> AircraftState:
 
 
 def gear_to_msg(g: GearState, step: int) -> Any:
-    return GearStateMsg._make((*stamp(g.t), "body", step, tuple(map(GearLegMsg._make, g.legs)), "", ""))
+    """The legs go as the record's (a GearLeg has the message's fields in order: asserted above)."""
+    return GearStateMsg._make((*stamp(g.t), "body", step, g.legs, "", ""))
 
 
 def gear_from_msg(m: Any, t: float) -> GearState:
@@ -215,7 +216,7 @@ assert LsoStatusMsg._fields[_LSO] == LSO_FIELDS == LsoStatus._fields[3:]  # the 
 
 
 def lso_status_to_msg(s: LsoStatus, step: int) -> Any:
-    return LsoStatusMsg._make((*stamp(s.t), "carrier", step, bool(s.go), s.reason, *(float(x) for x in s[3:]), "", ""))
+    return LsoStatusMsg._make((*stamp(s.t), "carrier", step, bool(s.go), s.reason, *map(float, s[3:]), "", ""))
 
 
 def lso_status_from_msg(m: Any, t: float) -> LsoStatus:

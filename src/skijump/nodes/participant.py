@@ -90,6 +90,7 @@ class LockstepNode(Completion, Node):
         self.compute_cpu_s = 0.0  # this thread's CPU time in on_step (wall less the time other processes had the core)
         self.foreign = Foreign()
         self._dt_ns = dt_to_ns(scenario.sim.dt_s)
+        self.dt_s = float(scenario.sim.dt_s)  # the step, s (read at every step and input: a plain attribute)
         self._final_step = step_count(scenario.sim.end_time_s, self._dt_ns)
         self.gate = StepGate(self._final_step)
         self._acked = -1  # the last step acknowledged
@@ -303,7 +304,7 @@ class LockstepNode(Completion, Node):
 
     def step_time(self, step: int) -> float:
         """Sim time of a step, s, computed as the in-process runner does (k * dt)."""
-        return step * self.scenario.sim.dt_s
+        return step * self.dt_s
 
     def on_step(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         """Compute step ``step`` (sim time ``time_ns``) and publish its outputs."""

@@ -155,7 +155,7 @@ class RecorderNode(LockstepNode):
     def _record(self, step: int, time_ns: int, inputs: dict[str, Any], final: bool) -> None:
         """Write step ``step``'s records in one batch (and serve them live): /clock, the tick, the
         streams in the table's order (without run id and tag), the derived standard messages."""
-        records = [(topic, time_ns, cdr) for topic, cdr in clock_records(step, time_ns, self.scenario.sim.dt_s, final)]
+        records = [(topic, time_ns, cdr) for topic, cdr in clock_records(step, time_ns, self.dt_s, final)]
         for s in STREAMS:
             if not s.many:
                 msg = inputs[s.name]

@@ -4,6 +4,7 @@ state vector, carrier stage and diagnostics (the derived quantities in one compi
 from __future__ import annotations
 
 import math
+from itertools import repeat
 
 import numpy as np
 
@@ -71,10 +72,16 @@ def aircraft_state(t: float, phase: str, v: list[float], ready: bool) -> Aircraf
                                 ready))
 
 
+# a leg's numbers in the diagnostics: GearLeg's fields after its name, in order
+assert tuple(range(7)) == (dyn.LD_STROKE, dyn.LD_RATE, dyn.LD_DEFLECTION, dyn.LD_NORMAL, dyn.LD_FRICTION, dyn.LD_STRUT, dyn.LD_CONTACT)
+_NEW = tuple.__new__  # a record from its fields in one C call (a named tuple's constructor is a Python function)
+_NONZERO = (0.0).__ne__
+
+
 def gear_state(t: float, diag: np.ndarray, names: tuple[str, ...]) -> GearState:
-    """The gear's record at t, legs ``names`` in the model's order."""
+    """The gear's record at t, legs ``names`` in the model's order (each leg's fields taken across
+    the legs by column, no Python call per leg)."""
     w = dyn.LD_WIDTH
     g = diag[dyn.DG_LEGS:dyn.DG_LEGS + w * len(names)].tolist()
-    return GearState(t, tuple(GearLeg(name, g[o + dyn.LD_STROKE], g[o + dyn.LD_RATE], g[o + dyn.LD_DEFLECTION],
-                                      g[o + dyn.LD_NORMAL], g[o + dyn.LD_FRICTION], g[o + dyn.LD_STRUT],
-                                      g[o + dyn.LD_CONTACT] != 0.0) for name, o in zip(names, range(0, w * len(names), w))))
+    columns = zip(names, g[0::w], g[1::w], g[2::w], g[3::w], g[4::w], g[5::w], map(_NONZERO, g[6::w]))
+    return GearState(t, tuple(map(_NEW, repeat(GearLeg), columns)))
