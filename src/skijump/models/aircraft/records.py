@@ -72,8 +72,6 @@ def aircraft_state(t: float, phase: str, v: list[float], ready: bool) -> Aircraf
                                 ready))
 
 
-# a leg's numbers in the diagnostics: GearLeg's fields after its name, in order
-assert tuple(range(7)) == (dyn.LD_STROKE, dyn.LD_RATE, dyn.LD_DEFLECTION, dyn.LD_NORMAL, dyn.LD_FRICTION, dyn.LD_STRUT, dyn.LD_CONTACT)
 _NEW = tuple.__new__  # a record from its fields in one C call (a named tuple's constructor is a Python function)
 _NONZERO = (0.0).__ne__
 
@@ -83,5 +81,6 @@ def gear_state(t: float, diag: np.ndarray, names: tuple[str, ...]) -> GearState:
     the legs by column, no Python call per leg)."""
     w = dyn.LD_WIDTH
     g = diag[dyn.DG_LEGS:dyn.DG_LEGS + w * len(names)].tolist()
-    columns = zip(names, g[0::w], g[1::w], g[2::w], g[3::w], g[4::w], g[5::w], map(_NONZERO, g[6::w]))
+    columns = zip(names, g[dyn.LD_STROKE::w], g[dyn.LD_RATE::w], g[dyn.LD_DEFLECTION::w], g[dyn.LD_NORMAL::w],
+                  g[dyn.LD_FRICTION::w], g[dyn.LD_STRUT::w], map(_NONZERO, g[dyn.LD_CONTACT::w]))  # GearLeg's order
     return GearState(t, tuple(map(_NEW, repeat(GearLeg), columns)))
